@@ -1,0 +1,5 @@
+file(GLOB SHADE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(shade_cli ${SHADE_APP_SOURCES})
+set_target_properties(shade_cli PROPERTIES OUTPUT_NAME shade RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_include_directories(shade_cli PRIVATE ${PROJECT_SOURCE_DIR}/src ${STB_INCLUDE_DIR})
+target_link_libraries(shade_cli PRIVATE shade shade_warnings)

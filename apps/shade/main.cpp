@@ -1,0 +1,3 @@
+// placeholder until the CLI lands
+#include <shade/shade.hpp>
+int main() { return 0; }

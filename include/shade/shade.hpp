@@ -1,0 +1,324 @@
+// shade: the public C++ API. Meshes, materials, lights, cameras, a framebuffer and a renderer
+// that draws with the fixed-function lighting model of spec/lighting.md (flat, Gouraud, Phong).
+// Coordinates: object -> world -> eye (camera at the origin looking down -z) -> clip; window
+// coordinates have y up (OpenGL convention), pixel (0,0) is the bottom-left one.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace shade {
+
+// ---------------------------------------------------------------------------------------------
+// Errors are values: a Status (ok or a message) or an Expected<T> (a value or a message).
+class Status {
+public:
+  Status() = default;
+  static Status success() { return {}; }
+  static Status error(std::string message) {
+    Status s;
+    s.message_ = std::move(message);
+    s.failed_ = true;
+    return s;
+  }
+  bool ok() const { return !failed_; }
+  explicit operator bool() const { return ok(); }
+  const std::string& message() const { return message_; }
+
+private:
+  std::string message_;
+  bool failed_ = false;
+};
+
+template <class T> class Expected {
+public:
+  Expected(T value) : v_(std::move(value)) {}
+  Expected(Status error) : v_(std::move(error)) {}
+  bool has_value() const { return v_.index() == 0; }
+  explicit operator bool() const { return has_value(); }
+  T& value() { return std::get<0>(v_); }
+  const T& value() const { return std::get<0>(v_); }
+  T& operator*() { return value(); }
+  const T& operator*() const { return value(); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  // The error's message; empty when there is a value.
+  const std::string& message() const {
+    static const std::string none;
+    return has_value() ? none : std::get<1>(v_).message();
+  }
+  Status status() const { return has_value() ? Status::success() : std::get<1>(v_); }
+
+private:
+  std::variant<T, Status> v_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Enumerations of the fixed-function state.
+enum class Shading { Flat, Gouraud, Phong };
+enum class Primitive { Points, Lines, Triangles };
+enum class Face { Front, Back, FrontAndBack };
+enum class Winding { CounterClockwise, Clockwise };
+enum class CompareFunc { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+// How transformed normals are treated (GL_NORMALIZE / GL_RESCALE_NORMAL / neither).
+enum class NormalMode { AsTransformed, Normalize, Rescale };
+enum class ColorMaterialMode { Emission, Ambient, Diffuse, Specular, AmbientAndDiffuse };
+// Reference: the plain executable specification (per-pixel edge functions, one thread).
+// Tiled: the binned, tiled, multi-threaded path. Auto: Tiled unless SHADE_BACKEND=reference.
+enum class Backend { Auto, Reference, Tiled };
+
+const char* to_string(Shading s);
+
+// ---------------------------------------------------------------------------------------------
+// Material, light and light model: spec sections 2-4; defaults are the spec's.
+struct Material {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+  glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
+  float shininess = 0.0f;  // [0,128]
+};
+
+struct Light {
+  // Homogeneous position: w = 0 is a directional light shining from direction xyz.
+  glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};
+  glm::vec4 ambient{0.0f, 0.0f, 0.0f, 1.0f};
+  // The defaults of GL_LIGHT0; Light::gl_default(i) gives those of GL_LIGHTi.
+  glm::vec4 diffuse{1.0f, 1.0f, 1.0f, 1.0f};
+  glm::vec4 specular{1.0f, 1.0f, 1.0f, 1.0f};
+  glm::vec3 spot_direction{0.0f, 0.0f, -1.0f};
+  float spot_exponent = 0.0f;  // [0,128]
+  float spot_cutoff = 180.0f;  // degrees, [0,90] or exactly 180 (no cone)
+  float constant_attenuation = 1.0f;
+  float linear_attenuation = 0.0f;
+  float quadratic_attenuation = 0.0f;
+  // In a Scene: false = position and direction are in world coordinates (moved by the camera);
+  // true = they are in eye coordinates (a headlight). DrawCall lights are always eye coordinates.
+  bool eye_space = false;
+
+  static Light gl_default(int index);
+  static Light directional(glm::vec3 towards_light, glm::vec3 color = glm::vec3(1.0f));
+  static Light point(glm::vec3 position, glm::vec3 color = glm::vec3(1.0f));
+  static Light spot(glm::vec3 position, glm::vec3 direction, float cutoff_degrees,
+                    float exponent, glm::vec3 color = glm::vec3(1.0f));
+};
+
+struct LightModel {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  bool local_viewer = false;
+  bool two_sided = false;
+  bool separate_specular = false;
+};
+
+struct ColorMaterial {
+  bool enabled = false;
+  Face face = Face::FrontAndBack;
+  ColorMaterialMode mode = ColorMaterialMode::AmbientAndDiffuse;
+};
+
+// Checks the ranges of spec section 8; the message names the offending field.
+Status validate(const Material& m);
+Status validate(const Light& l);
+
+// Moves a light given in the coordinates that `eye_from_space` maps to eye coordinates (the
+// position by the whole matrix, the spot direction by its upper 3x3), as glLight does.
+Light to_eye_space(const Light& light, const glm::mat4& eye_from_space);
+
+// ---------------------------------------------------------------------------------------------
+// Framebuffer: RGBA8 colour and float depth. Row y = 0 is the bottom row (window coordinates);
+// the colour memory holds rows bottom first unless created with top_row_first (PNG order).
+struct Rect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+class Framebuffer {
+public:
+  static constexpr int kMaxSize = 16384;
+  // Owns its storage. Fails on a size <= 0, > kMaxSize, or one whose buffers would not fit.
+  static Expected<Framebuffer> create(int width, int height);
+  // Renders into memory the caller owns (OSMesa style): `row_length` pixels between rows,
+  // rows bottom first unless `top_row_first`. The depth buffer is still owned.
+  static Expected<Framebuffer> wrap(std::uint8_t* rgba, int width, int height, int row_length,
+                                    bool top_row_first);
+
+  Framebuffer();
+  Framebuffer(Framebuffer&&) noexcept;
+  Framebuffer& operator=(Framebuffer&&) noexcept;
+  ~Framebuffer();
+
+  int width() const;
+  int height() const;
+  // The pixel at window coordinates (x, y), y up.
+  std::array<std::uint8_t, 4> pixel(int x, int y) const;
+  float depth(int x, int y) const;
+  std::uint8_t* row(int y);  // RGBA8 row at window y
+  const std::uint8_t* row(int y) const;
+  float* depth_row(int y);
+  const float* depth_row(int y) const;
+  // Fills colour and/or depth inside `area` (default: everything) honouring the colour mask.
+  void clear_color(glm::vec4 color, const std::optional<Rect>& area = std::nullopt,
+                   std::array<bool, 4> mask = {true, true, true, true});
+  void clear_depth(float depth, const std::optional<Rect>& area = std::nullopt);
+  // Tightly packed RGBA8, top row first (image order).
+  std::vector<std::uint8_t> to_rgba_top_down() const;
+  Status write_png(const std::string& path) const;
+  Expected<std::vector<std::uint8_t>> encode_png() const;  // the bytes of a PNG file
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// DrawCall: one batch of primitives with all the state that draws it. Spans are read during
+// Renderer::draw only. Lights are in eye coordinates.
+struct Viewport {
+  int x = 0, y = 0, width = 0, height = 0;  // width == 0: the whole framebuffer
+};
+
+struct DrawCall {
+  Primitive primitive = Primitive::Triangles;
+  // Per-vertex streams; each non-empty stream has one entry per position.
+  std::span<const glm::vec4> positions;   // object coordinates, homogeneous
+  std::span<const glm::vec3> positions3;  // or these, with w = 1 (one of the two is empty)
+  std::span<const glm::vec3> normals;    // empty: `normal` for every vertex
+  std::span<const glm::vec4> colors;     // empty: `color` for every vertex
+  std::span<const Material> front_materials;  // empty: `front_material`
+  std::span<const Material> back_materials;   // empty: `back_material`
+  // Triangles (or lines, points) by index; empty: vertices in order. For flat shading the
+  // provoking vertex is the last of each primitive.
+  std::span<const std::uint32_t> indices;
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  glm::vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
+
+  glm::mat4 eye_from_object{1.0f};  // the modelview matrix
+  glm::mat4 clip_from_eye{1.0f};    // the projection matrix
+  NormalMode normal_mode = NormalMode::AsTransformed;
+
+  bool lighting = true;
+  std::span<const Light> lights;
+  LightModel light_model;
+  Material front_material;
+  Material back_material;
+  ColorMaterial color_material;
+  Shading shading = Shading::Gouraud;
+
+  Viewport viewport;
+  float depth_near = 0.0f, depth_far = 1.0f;
+  std::optional<Rect> scissor;
+  bool depth_test = true;
+  CompareFunc depth_func = CompareFunc::Less;
+  bool depth_write = true;
+  std::array<bool, 4> color_mask{true, true, true, true};
+  bool cull = false;
+  Face cull_face = Face::Back;
+  Winding front_face = Winding::CounterClockwise;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Geometry and scenes.
+struct Mesh {
+  Primitive primitive = Primitive::Triangles;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;          // empty or one per position
+  std::vector<glm::vec4> colors;           // empty or one per position (colour material)
+  std::vector<Material> materials;         // empty or one per position (front)
+  std::vector<Material> back_materials;    // empty or one per position
+  std::vector<std::uint32_t> indices;      // empty: non-indexed
+
+  // Sizes agree, indices in range, coordinates finite; the message says which is wrong.
+  Status validate() const;
+};
+
+// Simple shapes (counter-clockwise outside, unit normals), used by the demo, tests and benches.
+Mesh make_sphere(float radius, int slices, int stacks);
+Mesh make_box(glm::vec3 half_extent);
+Mesh make_plane(float width, float depth, int divisions);  // in y = 0, facing +y
+Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments);
+Mesh make_cylinder(float radius, float height, int segments);  // axis +y, centred, capped
+
+struct Camera {
+  glm::mat4 eye_from_world{1.0f};
+  glm::mat4 clip_from_eye{1.0f};
+
+  static Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fovy_degrees,
+                        float aspect, float z_near, float z_far);
+  static Camera orthographic(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float half_height,
+                             float aspect, float z_near, float z_far);
+};
+
+struct SceneObject {
+  std::shared_ptr<const Mesh> mesh;
+  glm::mat4 world_from_object{1.0f};
+  Material front_material;
+  Material back_material;
+  ColorMaterial color_material;
+  std::optional<Shading> shading;  // default: the scene's
+  bool lighting = true;
+};
+
+struct Scene {
+  Camera camera;
+  std::vector<Light> lights;
+  LightModel light_model;
+  std::vector<SceneObject> objects;
+  glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
+  Shading shading = Shading::Gouraud;
+  bool cull_back_faces = false;
+  NormalMode normal_mode = NormalMode::Normalize;
+};
+
+// ---------------------------------------------------------------------------------------------
+struct RendererOptions {
+  int threads = 0;                  // 0: one per hardware thread; 1: the calling thread only
+  Backend backend = Backend::Auto;  // SHADE_BACKEND=reference|tiled overrides Auto
+};
+
+struct RenderStats {
+  std::uint64_t triangles_in = 0;      // primitives submitted
+  std::uint64_t triangles_drawn = 0;   // reached rasterization (after clip and cull)
+  std::uint64_t triangles_culled = 0;  // back-face culled or zero-area
+  std::uint64_t triangles_clipped = 0; // needed clipping
+  std::uint64_t triangles_dropped = 0; // non-finite coordinates
+};
+
+class Renderer {
+public:
+  static Expected<Renderer> create(const RendererOptions& options = {});
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  ~Renderer();
+
+  // Transforms, lights, clips and sets up the primitives now; the pixels are written by the
+  // next finish() (or earlier). Draws land in submission order.
+  Status draw(Framebuffer& target, const DrawCall& call);
+  // Clears after the draws queued so far.
+  void clear(Framebuffer& target, std::optional<glm::vec4> color, std::optional<float> depth,
+             const std::optional<Rect>& area = std::nullopt,
+             std::array<bool, 4> color_mask = {true, true, true, true});
+  // Writes every queued pixel; the framebuffer is complete when it returns.
+  void finish();
+  // Clears to the background, draws every object with the scene's lights and camera, finishes.
+  Status render(const Scene& scene, Framebuffer& target);
+
+  Backend backend() const;
+  int threads() const;
+  const RenderStats& stats() const;
+  void reset_stats();
+
+private:
+  Renderer();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace shade

@@ -1,0 +1,44 @@
+// Tile bins (see bin.hpp).
+#include "bin/bin.hpp"
+
+#include "raster/raster.hpp"
+
+#include <algorithm>
+
+namespace shade::detail {
+
+void TileBins::resize(int width, int height) {
+  width_ = width;
+  height_ = height;
+  cols_ = (width + kTileSize - 1) / kTileSize;
+  rows_ = (height + kTileSize - 1) / kTileSize;
+  if (bins_.size() < std::size_t(cols_ * rows_)) bins_.resize(std::size_t(cols_ * rows_));
+  clear();
+}
+
+void TileBins::clear() {
+  for (auto& b : bins_) b.clear();
+  entries_ = 0;
+}
+
+Rect TileBins::tile_rect(int index) const {
+  const int tx = index % cols_, ty = index / cols_;
+  const int x = tx * kTileSize, y = ty * kTileSize;
+  return {x, y, std::min(kTileSize, width_ - x), std::min(kTileSize, height_ - y)};
+}
+
+void TileBins::add(const TriangleSetup* t) {
+  const int tx0 = t->x0 / kTileSize, tx1 = (t->x1 - 1) / kTileSize;
+  const int ty0 = t->y0 / kTileSize, ty1 = (t->y1 - 1) / kTileSize;
+  const bool single = tx0 == tx1 && ty0 == ty1;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int index = ty * cols_ + tx;
+      // A triangle spanning several tiles skips the tiles its edges leave empty.
+      if (!single && !may_cover(*t, tile_rect(index))) continue;
+      bins_[std::size_t(index)].push_back(t);
+      ++entries_;
+    }
+}
+
+}  // namespace shade::detail

@@ -1,0 +1,84 @@
+// Sutherland-Hodgman clipping of one triangle in homogeneous clip space (see clip.hpp).
+#include "clip/clip.hpp"
+
+#include <cstring>
+
+namespace shade::detail {
+
+ClipPlanes make_clip_planes(float vx, float vy, float vw, float vh, int fb_w, int fb_h) {
+  ClipPlanes cp;
+  // x_w = (x/w + 1) * vw/2 + vx >= L  <=>  x * vw/2 + w * (vw/2 + vx - L) >= 0  (w > 0)
+  const float hx = vw * 0.5f, hy = vh * 0.5f;
+  const float left = -kGuardBand, right = float(fb_w) + kGuardBand;
+  const float bottom = -kGuardBand, top = float(fb_h) + kGuardBand;
+  cp.p[0] = {0.0f, 0.0f, 1.0f, 1.0f};   // near: z >= -w
+  cp.p[1] = {0.0f, 0.0f, -1.0f, 1.0f};  // far: z <= w
+  cp.p[2] = {hx, 0.0f, 0.0f, hx + vx - left};
+  cp.p[3] = {-hx, 0.0f, 0.0f, right - hx - vx};
+  cp.p[4] = {0.0f, hy, 0.0f, hy + vy - bottom};
+  cp.p[5] = {0.0f, -hy, 0.0f, top - hy - vy};
+  cp.p[6] = {0.0f, 0.0f, 0.0f, 1.0f};   // w >= tiny
+  for (float& d : cp.d) d = 0.0f;
+  cp.d[6] = -1e-20f;
+  return cp;
+}
+
+static inline float distance(const ClipPlanes& cp, int i, const float* v) {
+  const glm::vec4& p = cp.p[i];
+  return p.x * v[0] + p.y * v[1] + p.z * v[2] + p.w * v[3] + cp.d[i];
+}
+
+std::uint32_t outcode(const ClipPlanes& cp, const float* v) {
+  std::uint32_t code = 0;
+  for (int i = 0; i < kClipPlanes; ++i)
+    if (!(distance(cp, i, v) >= 0.0f)) code |= 1u << i;  // NaN counts as outside
+  return code;
+}
+
+int clip_triangle(const ClipPlanes& cp, std::uint32_t mask, const float* a, const float* b,
+                  const float* c, int stride, float* out, float* scratch) {
+  const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(stride);
+  float* buf[2] = {scratch, scratch + kMaxClipVertices * stride};
+  int n = 3;
+  std::memcpy(buf[0], a, bytes);
+  std::memcpy(buf[0] + stride, b, bytes);
+  std::memcpy(buf[0] + 2 * stride, c, bytes);
+  int cur = 0;
+  float dist[kMaxClipVertices];
+  for (int plane = 0; plane < kClipPlanes; ++plane) {
+    if (!(mask & (1u << plane))) continue;
+    const float* in = buf[cur];
+    float* o = buf[cur ^ 1];
+    for (int i = 0; i < n; ++i) dist[i] = distance(cp, plane, in + i * stride);
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1 == n) ? 0 : i + 1;
+      const float* vi = in + i * stride;
+      const float* vj = in + j * stride;
+      const bool in_i = dist[i] >= 0.0f, in_j = dist[j] >= 0.0f;
+      if (in_i) {
+        std::memcpy(o + m * stride, vi, bytes);
+        ++m;
+      }
+      if (in_i != in_j) {
+        // Always interpolate from the inside vertex to the outside one, so that an edge shared
+        // by two triangles is cut at the same point in both (no crack along clipped edges).
+        const float* from = in_i ? vi : vj;
+        const float* to = in_i ? vj : vi;
+        const float df = in_i ? dist[i] : dist[j];
+        const float dt = in_i ? dist[j] : dist[i];
+        const float t = df / (df - dt);
+        float* v = o + m * stride;
+        for (int k = 0; k < stride; ++k) v[k] = from[k] + t * (to[k] - from[k]);
+        ++m;
+      }
+    }
+    n = m;
+    cur ^= 1;
+    if (n < 3) return 0;
+  }
+  std::memcpy(out, buf[cur], bytes * static_cast<std::size_t>(n));
+  return n;
+}
+
+}  // namespace shade::detail

@@ -1,0 +1,24 @@
+// The raw view of a Framebuffer that raster and clears write through: RGBA8 rows addressed
+// by window y (y up) and a float depth buffer of the same size.
+#pragma once
+
+#include <shade/shade.hpp>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace shade::detail {
+
+struct FramebufferView {
+  std::uint8_t* color = nullptr;   // the row at window y = 0
+  std::ptrdiff_t color_stride = 0; // bytes from row y to row y + 1 (negative when top first)
+  float* depth = nullptr;          // row-major, y = 0 first
+  int width = 0, height = 0;
+
+  std::uint8_t* color_row(int y) const { return color + color_stride * y; }
+  float* depth_row(int y) const { return depth + std::ptrdiff_t(width) * y; }
+};
+
+FramebufferView view_of(Framebuffer& fb);
+
+}  // namespace shade::detail

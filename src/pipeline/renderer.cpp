@@ -1,0 +1,287 @@
+// The Renderer: runs the stages in order for each draw (vertex -> clip -> setup -> bin) and,
+// at finish(), rasterizes the bins tile by tile on the worker pool (or, on the reference
+// back end, every triangle in submission order on the calling thread).
+#include "bin/bin.hpp"
+#include "clip/clip.hpp"
+#include "core/arena.hpp"
+#include "core/thread_pool.hpp"
+#include "framebuffer/framebuffer_view.hpp"
+#include "lighting/lighting.hpp"
+#include "raster/raster.hpp"
+#include "setup/setup.hpp"
+#include "vertex/vertex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+
+namespace shade {
+
+using namespace detail;
+
+namespace {
+
+// Flush when the frame's setups and vertices pass this size, to bound memory.
+constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
+constexpr std::size_t kVertexChunk = 4096;
+
+bool finite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+Backend resolve_backend(Backend requested) {
+  if (requested != Backend::Auto) return requested;
+  if (const char* env = std::getenv("SHADE_BACKEND")) {
+    if (std::strcmp(env, "reference") == 0) return Backend::Reference;
+  }
+  return Backend::Tiled;
+}
+
+std::uint32_t byte_mask(const std::array<bool, 4>& m) {
+  std::uint32_t mask = 0;
+  for (int k = 0; k < 4; ++k)
+    if (m[std::size_t(k)]) mask |= 0xffu << (8 * k);
+  return mask;
+}
+
+Status validate_call(const Framebuffer& fb, const DrawCall& c) {
+  if (fb.width() <= 0) return Status::error("draw: the framebuffer is empty");
+  if (!c.positions.empty() && !c.positions3.empty())
+    return Status::error("draw: give positions or positions3, not both");
+  const std::size_t n = c.positions.empty() ? c.positions3.size() : c.positions.size();
+  auto same = [&](std::size_t size, const char* name) -> Status {
+    if (size != 0 && size != n)
+      return Status::error(std::string("draw: ") + name + " has " + std::to_string(size) +
+                           " entries for " + std::to_string(n) + " positions");
+    return Status::success();
+  };
+  if (Status s = same(c.normals.size(), "normals"); !s) return s;
+  if (Status s = same(c.colors.size(), "colors"); !s) return s;
+  if (Status s = same(c.front_materials.size(), "front_materials"); !s) return s;
+  if (Status s = same(c.back_materials.size(), "back_materials"); !s) return s;
+  if (c.primitive != Primitive::Triangles)
+    return Status::error("draw: only triangles are rasterized by this version");
+  const std::size_t count = c.indices.empty() ? n : c.indices.size();
+  if (count % 3 != 0)
+    return Status::error("draw: " + std::to_string(count) + " vertices do not make whole triangles");
+  for (std::size_t i = 0; i < c.indices.size(); ++i)
+    if (c.indices[i] >= n)
+      return Status::error("draw: index " + std::to_string(c.indices[i]) + " at position " +
+                           std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
+  if (!finite(c.eye_from_object)) return Status::error("draw: eye_from_object has a NaN or infinite entry");
+  if (!finite(c.clip_from_eye)) return Status::error("draw: clip_from_eye has a NaN or infinite entry");
+  if (c.viewport.width < 0 || c.viewport.height < 0)
+    return Status::error("draw: viewport size " + std::to_string(c.viewport.width) + "x" +
+                         std::to_string(c.viewport.height) + " is negative");
+  if (!std::isfinite(c.depth_near) || !std::isfinite(c.depth_far))
+    return Status::error("draw: depth range is not finite");
+  for (std::size_t i = 0; i < c.lights.size(); ++i)
+    if (Status s = validate(c.lights[i]); !s)
+      return Status::error("draw: light " + std::to_string(i) + ": " + s.message());
+  if (Status s = validate(c.front_material); !s) return Status::error("draw: front material: " + s.message());
+  if (Status s = validate(c.back_material); !s) return Status::error("draw: back material: " + s.message());
+  return Status::success();
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  explicit Impl(const RendererOptions& o)
+      : backend(resolve_backend(o.backend)),
+        threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency())),
+        pool(backend == Backend::Reference ? 1 : threads) {}
+
+  Backend backend;
+  int threads;
+  ThreadPool pool;
+  FrameArena arena;
+  Framebuffer* target = nullptr;
+  std::vector<const TriangleSetup*> in_order;  // reference back end
+  TileBins bins;
+  RenderStats stats;
+  std::vector<float> clip_scratch;
+
+  void emit(const TriangleSetup* t) {
+    ++stats.triangles_drawn;
+    if (backend == Backend::Reference)
+      in_order.push_back(t);
+    else
+      bins.add(t);
+  }
+
+  void flush() {
+    if (!target) return;
+    const FramebufferView fb = view_of(*target);
+    if (backend == Backend::Reference) {
+      for (const TriangleSetup* t : in_order) raster_reference(*t, fb);
+      in_order.clear();
+    } else if (!bins.empty()) {
+      pool.parallel_for(bins.tile_count(), [&](int tile, int) {
+        const Rect r = bins.tile_rect(tile);
+        for (const TriangleSetup* t : bins.bin(tile)) raster_tile(*t, r, fb);
+      });
+      bins.clear();
+    }
+    arena.reset();
+  }
+
+  void bind(Framebuffer& fb) {
+    if (target == &fb && bound_width == fb.width() && bound_height == fb.height()) return;
+    flush();
+    target = &fb;
+    bound_width = fb.width();
+    bound_height = fb.height();
+    bins.resize(fb.width(), fb.height());
+  }
+  int bound_width = 0, bound_height = 0;
+
+  Status draw(Framebuffer& fb, const DrawCall& c);
+};
+
+Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
+  if (Status s = validate_call(fb, c); !s) return s;
+  bind(fb);
+  if (arena.bytes_used() > kArenaFlushBytes) flush();
+
+  const std::size_t n = c.positions.empty() ? c.positions3.size() : c.positions.size();
+  const std::size_t count = c.indices.empty() ? n : c.indices.size();
+  stats.triangles_in += count / 3;
+  if (count == 0) return Status::success();
+
+  // Per-draw state.
+  DrawState& st = *arena.make<DrawState>();
+  st.shading = c.shading;
+  st.pixel_lighting = c.shading == Shading::Phong && c.lighting;
+  st.depth_test = c.depth_test;
+  st.depth_write = c.depth_write;
+  st.depth_func = c.depth_func;
+  st.color_write_mask = byte_mask(c.color_mask);
+  const float dn = std::clamp(c.depth_near, 0.0f, 1.0f), df = std::clamp(c.depth_far, 0.0f, 1.0f);
+  st.depth_near = dn;
+  st.depth_far = df;
+  st.depth_min = std::min(dn, df);
+  st.depth_max = std::max(dn, df);
+  const Viewport vp = c.viewport.width == 0 && c.viewport.height == 0
+                          ? Viewport{0, 0, fb.width(), fb.height()}
+                          : c.viewport;
+  st.vx = float(vp.x);
+  st.vy = float(vp.y);
+  st.vw = float(vp.width);
+  st.vh = float(vp.height);
+  {
+    int x0 = std::max(0, vp.x), y0 = std::max(0, vp.y);
+    int x1 = std::min(fb.width(), vp.x + vp.width), y1 = std::min(fb.height(), vp.y + vp.height);
+    if (c.scissor) {
+      x0 = std::max(x0, c.scissor->x);
+      y0 = std::max(y0, c.scissor->y);
+      x1 = std::min(x1, c.scissor->x + c.scissor->width);
+      y1 = std::min(y1, c.scissor->y + c.scissor->height);
+    }
+    st.raster_rect = {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+  }
+  if (st.raster_rect.width == 0 || st.raster_rect.height == 0) return Status::success();
+  st.cull_front = c.cull && c.cull_face != Face::Back;
+  st.cull_back = c.cull && c.cull_face != Face::Front;
+  st.front_is_ccw = c.front_face == Winding::CounterClockwise;
+  st.layout = make_layout(c, st.pixel_lighting);
+  // Lights, prepared once per draw.
+  EyeLight* lights = arena.allocate_array<EyeLight>(c.lights.size());
+  for (std::size_t i = 0; i < c.lights.size(); ++i)
+    new (lights + i) EyeLight(prepare_light(c.lights[i], c.light_model.local_viewer));
+  st.lighting.lights = std::span<const EyeLight>(lights, c.lighting ? c.lights.size() : 0);
+  st.lighting.global_ambient = glm::vec3(c.light_model.ambient);
+  st.lighting.local_viewer = c.light_model.local_viewer;
+  st.lighting.two_sided = c.light_model.two_sided;
+  st.lighting.separate_specular = c.light_model.separate_specular;
+  st.front_material = surface_of(c.front_material);
+  st.back_material = surface_of(c.back_material);
+  st.color_material_front = c.color_material.enabled && c.color_material.face != Face::Back;
+  st.color_material_back = c.color_material.enabled && c.color_material.face != Face::Front;
+  st.color_material_mode = c.color_material.mode;
+
+  // Vertex stage, in chunks on the pool.
+  const int stride = 4 + st.layout.count;
+  float* verts = arena.allocate_array<float>(n * std::size_t(stride));
+  std::uint32_t* codes = arena.allocate_array<std::uint32_t>(n);
+  const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, fb.width(), fb.height());
+  const NormalTransform nt = make_normal_transform(c.eye_from_object);
+  const int chunks = int((n + kVertexChunk - 1) / kVertexChunk);
+  pool.parallel_for(chunks, [&](int chunk, int) {
+    const std::size_t first = std::size_t(chunk) * kVertexChunk;
+    const std::size_t m = std::min(kVertexChunk, n - first);
+    float* out = verts + first * std::size_t(stride);
+    process_vertices(c, st.lighting, st.layout, nt, first, m, out);
+    for (std::size_t k = 0; k < m; ++k) {
+      const float* v = out + k * std::size_t(stride);
+      const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
+      codes[first + k] = ok ? outcode(planes, v) : 0x80000000u;
+    }
+  });
+
+  // Primitive assembly, clipping and setup, in submission order.
+  clip_scratch.resize(std::size_t(3 * kMaxClipVertices * stride));
+  float* poly = clip_scratch.data();
+  float* scratch = poly + kMaxClipVertices * stride;
+  for (std::size_t p = 0; p + 2 < count; p += 3) {
+    std::uint32_t idx[3];
+    for (int k = 0; k < 3; ++k) idx[k] = c.indices.empty() ? std::uint32_t(p + std::size_t(k)) : c.indices[p + std::size_t(k)];
+    const std::uint32_t o0 = codes[idx[0]], o1 = codes[idx[1]], o2 = codes[idx[2]];
+    if ((o0 | o1 | o2) & 0x80000000u) {
+      ++stats.triangles_dropped;
+      continue;
+    }
+    if (o0 & o1 & o2) continue;  // entirely outside one plane
+    const float* v0 = verts + std::size_t(idx[0]) * std::size_t(stride);
+    const float* v1 = verts + std::size_t(idx[1]) * std::size_t(stride);
+    const float* v2 = verts + std::size_t(idx[2]) * std::size_t(stride);
+    if ((o0 | o1 | o2) == 0) {
+      if (const TriangleSetup* t = setup_triangle(arena, st, v0, v1, v2, v2, stats.triangles_culled)) emit(t);
+      continue;
+    }
+    ++stats.triangles_clipped;
+    const int m = clip_triangle(planes, o0 | o1 | o2, v0, v1, v2, stride, poly, scratch);
+    for (int k = 1; k + 1 < m; ++k) {
+      if (const TriangleSetup* t = setup_triangle(arena, st, poly, poly + k * stride, poly + (k + 1) * stride, v2,
+                                                  stats.triangles_culled))
+        emit(t);
+    }
+  }
+  return Status::success();
+}
+
+Renderer::Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+Expected<Renderer> Renderer::create(const RendererOptions& options) {
+  if (options.threads < 0) return Status::error("renderer: threads " + std::to_string(options.threads) + " is negative");
+  if (options.threads > 256) return Status::error("renderer: threads " + std::to_string(options.threads) + " is more than 256");
+  Renderer r;
+  r.impl_ = std::make_unique<Impl>(options);
+  return r;
+}
+
+Status Renderer::draw(Framebuffer& target, const DrawCall& call) { return impl_->draw(target, call); }
+
+void Renderer::clear(Framebuffer& target, std::optional<glm::vec4> color, std::optional<float> depth,
+                     const std::optional<Rect>& area, std::array<bool, 4> color_mask) {
+  impl_->bind(target);
+  impl_->flush();
+  if (color) target.clear_color(*color, area, color_mask);
+  if (depth) target.clear_depth(*depth, area);
+}
+
+void Renderer::finish() { impl_->flush(); }
+Backend Renderer::backend() const { return impl_->backend; }
+int Renderer::threads() const { return impl_->pool.size(); }
+const RenderStats& Renderer::stats() const { return impl_->stats; }
+void Renderer::reset_stats() { impl_->stats = {}; }
+
+}  // namespace shade

@@ -1,0 +1,77 @@
+// Reference and tiled rasterizers (see raster.hpp). Both call the same fragment code, so
+// coverage, depth and colour agree exactly; the differential tests hold them to it.
+#include "raster/raster.hpp"
+
+#include "fragment/fragment.hpp"
+
+#include <algorithm>
+
+namespace shade::detail {
+namespace {
+
+template <PixelShader S> void reference_loop(const TriangleSetup& t, const FramebufferView& fb) {
+  for (int y = t.y0; y < t.y1; ++y) {
+    const std::int64_t py = std::int64_t(y) * kSubpixels + kSubpixels / 2;
+    for (int x = t.x0; x < t.x1; ++x) {
+      const std::int64_t px = std::int64_t(x) * kSubpixels + kSubpixels / 2;
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k) {
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        const std::int64_t e = (std::int64_t(t.X[j]) - t.X[i]) * (py - t.Y[i]) -
+                               (std::int64_t(t.Y[j]) - t.Y[i]) * (px - t.X[i]);
+        inside = e > 0 || (e == 0 && t.owns_edge[k]);
+      }
+      if (inside) shade_fragment<S>(t, x, y, fb);
+    }
+  }
+}
+
+template <PixelShader S>
+void tile_loop(const TriangleSetup& t, int x0, int y0, int x1, int y1, const FramebufferView& fb) {
+  for (int y = y0; y < y1; ++y) {
+    std::int64_t e0 = t.c[0] + std::int64_t(t.a[0]) * x0 + std::int64_t(t.b[0]) * y;
+    std::int64_t e1 = t.c[1] + std::int64_t(t.a[1]) * x0 + std::int64_t(t.b[1]) * y;
+    std::int64_t e2 = t.c[2] + std::int64_t(t.a[2]) * x0 + std::int64_t(t.b[2]) * y;
+    for (int x = x0; x < x1; ++x) {
+      if ((e0 > 0) & (e1 > 0) & (e2 > 0)) shade_fragment<S>(t, x, y, fb);
+      e0 += t.a[0];
+      e1 += t.a[1];
+      e2 += t.a[2];
+    }
+  }
+}
+
+}  // namespace
+
+void raster_reference(const TriangleSetup& t, const FramebufferView& fb) {
+  switch (pixel_shader_of(*t.state)) {
+    case PixelShader::Flat: reference_loop<PixelShader::Flat>(t, fb); break;
+    case PixelShader::Gouraud: reference_loop<PixelShader::Gouraud>(t, fb); break;
+    case PixelShader::Phong: reference_loop<PixelShader::Phong>(t, fb); break;
+  }
+}
+
+void raster_tile(const TriangleSetup& t, const Rect& tile, const FramebufferView& fb) {
+  const int x0 = std::max(t.x0, tile.x), y0 = std::max(t.y0, tile.y);
+  const int x1 = std::min(t.x1, tile.x + tile.width), y1 = std::min(t.y1, tile.y + tile.height);
+  if (x0 >= x1 || y0 >= y1) return;
+  switch (pixel_shader_of(*t.state)) {
+    case PixelShader::Flat: tile_loop<PixelShader::Flat>(t, x0, y0, x1, y1, fb); break;
+    case PixelShader::Gouraud: tile_loop<PixelShader::Gouraud>(t, x0, y0, x1, y1, fb); break;
+    case PixelShader::Phong: tile_loop<PixelShader::Phong>(t, x0, y0, x1, y1, fb); break;
+  }
+}
+
+bool may_cover(const TriangleSetup& t, const Rect& r) {
+  const std::int64_t xs[2] = {r.x, r.x + r.width - 1};
+  const std::int64_t ys[2] = {r.y, r.y + r.height - 1};
+  for (int k = 0; k < 3; ++k) {
+    // The largest value of a linear function over a rectangle is at a corner.
+    const std::int64_t ex = t.a[k] > 0 ? xs[1] : xs[0];
+    const std::int64_t ey = t.b[k] > 0 ? ys[1] : ys[0];
+    if (t.c[k] + t.a[k] * ex + t.b[k] * ey <= 0) return false;
+  }
+  return true;
+}
+
+}  // namespace shade::detail

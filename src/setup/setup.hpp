@@ -1,0 +1,79 @@
+// Triangle setup: window coordinates snapped to 24.8 fixed point, facing and culling, exact
+// edge equations with the fill rule folded in, and float planes for depth, 1/w and the
+// attributes. Raster reads only the TriangleSetup, never vertices (DESIGN.md).
+#pragma once
+
+#include "lighting/lighting.hpp"
+#include "vertex/vertex.hpp"
+
+#include <shade/shade.hpp>
+
+#include <cstdint>
+
+namespace shade::detail {
+
+class FrameArena;
+
+constexpr int kSubpixelBits = 8;
+constexpr int kSubpixels = 1 << kSubpixelBits;
+
+// The state every triangle of one draw shares; lives in the frame arena until the flush.
+struct DrawState {
+  Shading shading = Shading::Gouraud;
+  bool pixel_lighting = false;  // lit Phong
+  bool depth_test = true;
+  bool depth_write = true;
+  CompareFunc depth_func = CompareFunc::Less;
+  std::uint32_t color_write_mask = 0xffffffffu;  // bytes of an RGBA8 pixel that may change
+  float depth_min = 0.0f, depth_max = 1.0f;      // window depth range, min <= max
+  Rect raster_rect;                              // framebuffer & viewport & scissor
+  float vx = 0, vy = 0, vw = 0, vh = 0;          // viewport
+  float depth_near = 0.0f, depth_far = 1.0f;     // glDepthRange
+  bool cull_front = false, cull_back = false;
+  bool front_is_ccw = true;
+  VaryingLayout layout;
+  // Per-pixel lighting.
+  LightingSetup lighting;
+  SurfaceMaterial front_material, back_material;
+  bool color_material_front = false, color_material_back = false;
+  ColorMaterialMode color_material_mode = ColorMaterialMode::AmbientAndDiffuse;
+};
+
+// A plane over pixel coordinates relative to the triangle's origin (x0, y0):
+// value(x, y) = c + dx * (x - x0) + dy * (y - y0), at pixel centres.
+struct Plane {
+  float c, dx, dy;
+  float at(float fx, float fy) const { return c + dx * fx + dy * fy; }
+};
+
+struct TriangleSetup {
+  const DrawState* state;
+  // Pixel bounds [x0, x1) x [y0, y1), already inside state->raster_rect.
+  std::int32_t x0, y0, x1, y1;
+  // Edge k (opposite vertex k) in reduced form: pixel (x, y) is covered when
+  // c[k] + a[k] * x + b[k] * y > 0 for all k. Exactly equivalent to the 24.8 edge function at
+  // the pixel centre with the tie rule (see setup.cpp).
+  std::int64_t c[3];
+  std::int32_t a[3], b[3];
+  // The snapped counter-clockwise vertices (24.8) and which edges own their boundary, for the
+  // reference rasterizer that evaluates the unreduced edge functions.
+  std::int32_t X[3], Y[3];
+  bool owns_edge[3];
+  bool back_face;
+  Plane z;                    // window depth
+  Plane inv_w, bw1, bw2;      // sum(l_k / w_k), l_1 / w_1, l_2 / w_2 (perspective correction)
+  glm::vec4 flat_color;       // Flat shading
+  // Attributes interpolated per pixel: for each, the value at vertex 0 and the differences to
+  // vertices 1 and 2 (3 floats each). Gouraud: rgba; Phong: eye, normal, colour or material.
+  int attribute_count;
+  const float* attributes;
+};
+
+// Sets up one (clipped) triangle; returns nullptr when it covers no pixel centre, is culled or
+// has zero area. `provoking` is the varyings of the vertex whose colour a Flat triangle takes.
+// `stats_culled` is incremented for culled and zero-area triangles.
+const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, const float* a,
+                                    const float* b, const float* c, const float* provoking,
+                                    std::uint64_t& stats_culled);
+
+}  // namespace shade::detail

@@ -1,0 +1,158 @@
+// Vertex stage (see vertex.hpp): spec/lighting.md sections 2, 5 (normals, colour material,
+// clamping) applied per vertex in eye coordinates.
+#include "vertex/vertex.hpp"
+
+#include <cmath>
+
+namespace shade::detail {
+
+void pack_material(const SurfaceMaterial& m, float* o) {
+  o[0] = m.ambient.r; o[1] = m.ambient.g; o[2] = m.ambient.b;
+  o[3] = m.diffuse.r; o[4] = m.diffuse.g; o[5] = m.diffuse.b; o[6] = m.alpha;
+  o[7] = m.specular.r; o[8] = m.specular.g; o[9] = m.specular.b;
+  o[10] = m.emission.r; o[11] = m.emission.g; o[12] = m.emission.b;
+  o[13] = m.shininess;
+}
+
+SurfaceMaterial unpack_material(const float* i) {
+  SurfaceMaterial m;
+  m.ambient = {i[0], i[1], i[2]};
+  m.diffuse = {i[3], i[4], i[5]};
+  m.alpha = i[6];
+  m.specular = {i[7], i[8], i[9]};
+  m.emission = {i[10], i[11], i[12]};
+  m.shininess = i[13];
+  return m;
+}
+
+VaryingLayout make_layout(const DrawCall& call, bool pixel_lighting) {
+  VaryingLayout l;
+  const bool two_sided = call.lighting && call.light_model.two_sided;
+  if (!pixel_lighting) {
+    l.front_color = l.count;
+    l.count += 4;
+    if (two_sided) {
+      l.back_color = l.count;
+      l.count += 4;
+    }
+    return l;
+  }
+  l.eye = 0;
+  l.normal = 3;
+  l.count = 6;
+  if (!call.front_materials.empty() || !call.back_materials.empty()) {
+    l.front_material = l.count;
+    l.count += kMaterialFloats;
+    if (two_sided) {
+      l.back_material = l.count;
+      l.count += kMaterialFloats;
+    }
+  } else if (call.color_material.enabled) {
+    l.color = l.count;
+    l.count += 4;
+  }
+  return l;
+}
+
+NormalTransform make_normal_transform(const glm::mat4& eye_from_object) {
+  NormalTransform nt;
+  glm::mat3 m(eye_from_object);
+  float det = glm::determinant(m);
+  if (det != 0.0f && std::isfinite(det)) {
+    glm::mat3 inv = glm::inverse(m);
+    nt.matrix = glm::transpose(inv);
+    // GL 2.1 eq. 2.1: f = 1 / sqrt(m31^2 + m32^2 + m33^2), the third row of M^-1.
+    glm::vec3 row3(inv[0][2], inv[1][2], inv[2][2]);
+    float len = glm::length(row3);
+    nt.rescale = len > 0.0f ? 1.0f / len : 1.0f;
+  } else {
+    // A singular modelview has no inverse; the cofactor matrix (det x inverse transpose)
+    // still maps normals to a direction, so nothing becomes NaN.
+    glm::mat3 c;
+    for (int col = 0; col < 3; ++col)
+      for (int row = 0; row < 3; ++row) {
+        int c0 = (col + 1) % 3, c1 = (col + 2) % 3, r0 = (row + 1) % 3, r1 = (row + 2) % 3;
+        c[col][row] = m[c0][r0] * m[c1][r1] - m[c1][r0] * m[c0][r1];
+      }
+    nt.matrix = c;
+  }
+  return nt;
+}
+
+namespace {
+
+glm::vec4 clamp_color(const glm::vec4& c) {
+  auto f = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };  // NaN -> 0
+  return {f(c.r), f(c.g), f(c.b), f(c.a)};
+}
+
+glm::vec3 transform_normal(const NormalTransform& nt, NormalMode mode, const glm::vec3& n) {
+  glm::vec3 e = nt.matrix * n;
+  if (mode == NormalMode::Rescale) e *= nt.rescale;
+  if (mode == NormalMode::Normalize) {
+    float len2 = glm::dot(e, e);
+    if (len2 > 0.0f) e /= std::sqrt(len2);
+  }
+  return e;
+}
+
+}  // namespace
+
+void process_vertices(const DrawCall& call, const LightingSetup& lighting,
+                      const VaryingLayout& layout, const NormalTransform& nt, std::size_t first,
+                      std::size_t count, float* out) {
+  const std::size_t stride = 4 + static_cast<std::size_t>(layout.count);
+  const bool cm = call.color_material.enabled;
+  const bool cm_front = cm && call.color_material.face != Face::Back;
+  const bool cm_back = cm && call.color_material.face != Face::Front;
+  const SurfaceMaterial draw_front = surface_of(call.front_material);
+  const SurfaceMaterial draw_back = surface_of(call.back_material);
+
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = first + k;
+    float* o = out + k * stride;
+    const glm::vec4 position = call.positions.empty() ? glm::vec4(call.positions3[i], 1.0f) : call.positions[i];
+    const glm::vec4 eye = call.eye_from_object * position;
+    const glm::vec4 clip = call.clip_from_eye * eye;
+    o[0] = clip.x; o[1] = clip.y; o[2] = clip.z; o[3] = clip.w;
+    float* v = o + 4;
+    const glm::vec4 color = call.colors.empty() ? call.color : call.colors[i];
+    if (!call.lighting) {
+      glm::vec4 c = clamp_color(color);
+      for (int j = 0; j < 4; ++j) v[layout.front_color + j] = c[j];
+      continue;
+    }
+    const glm::vec3 n_obj = call.normals.empty() ? call.normal : call.normals[i];
+    const glm::vec3 n = transform_normal(nt, call.normal_mode, n_obj);
+    const glm::vec3 p = eye.w != 0.0f ? glm::vec3(eye) / eye.w : glm::vec3(eye);
+
+    SurfaceMaterial front = call.front_materials.empty() ? draw_front : surface_of(call.front_materials[i]);
+    SurfaceMaterial back = call.back_materials.empty() ? draw_back : surface_of(call.back_materials[i]);
+    const bool per_vertex_materials = layout.front_material >= 0;
+    if (layout.color >= 0) {
+      // Phong with colour material: the colour is applied per pixel.
+      for (int j = 0; j < 4; ++j) v[layout.color + j] = color[j];
+    } else {
+      if (cm_front) apply_color_material(front, call.color_material.mode, color);
+      if (cm_back) apply_color_material(back, call.color_material.mode, color);
+    }
+
+    if (layout.eye >= 0) {
+      v[layout.eye + 0] = p.x; v[layout.eye + 1] = p.y; v[layout.eye + 2] = p.z;
+      v[layout.normal + 0] = n.x; v[layout.normal + 1] = n.y; v[layout.normal + 2] = n.z;
+      if (per_vertex_materials) {
+        pack_material(front, v + layout.front_material);
+        if (layout.back_material >= 0) pack_material(back, v + layout.back_material);
+      }
+      continue;
+    }
+    const glm::vec4 cf = light_surface(lighting, front, p, n);
+    for (int j = 0; j < 4; ++j) v[layout.front_color + j] = cf[j];
+    if (layout.back_color >= 0) {
+      const glm::vec4 cb = light_surface(lighting, back, p, -n);
+      for (int j = 0; j < 4; ++j) v[layout.back_color + j] = cb[j];
+    }
+  }
+}
+
+}  // namespace shade::detail

@@ -1,0 +1,45 @@
+// Vertex stage: object -> eye -> clip transform, normal transform, per-vertex lighting
+// (flat, Gouraud) or the attributes per-pixel lighting needs (Phong). Output: one record per
+// vertex of `4 + layout.count` floats: clip-space x y z w, then the varyings of the layout.
+#pragma once
+
+#include "lighting/lighting.hpp"
+
+#include <shade/shade.hpp>
+
+#include <cstddef>
+
+namespace shade::detail {
+
+// A per-vertex material packed as varyings: ambient rgb, diffuse rgba, specular rgb,
+// emission rgb, shininess.
+constexpr int kMaterialFloats = 14;
+constexpr int kMaxVaryings = 6 + 2 * kMaterialFloats + 4;
+
+void pack_material(const SurfaceMaterial& m, float* out);
+SurfaceMaterial unpack_material(const float* in);
+
+// Where each attribute sits among a vertex's varyings (-1: absent).
+struct VaryingLayout {
+  int count = 0;
+  int front_color = -1, back_color = -1;  // rgba, lit and clamped (or the unlit colour)
+  int eye = -1, normal = -1;              // Phong: eye-space position and normal
+  int color = -1;                         // Phong + colour material: the vertex colour
+  int front_material = -1, back_material = -1;  // Phong + per-vertex materials
+};
+
+// Which varyings a draw needs; `pixel_lighting` is true for lit Phong.
+VaryingLayout make_layout(const DrawCall& call, bool pixel_lighting);
+
+struct NormalTransform {
+  glm::mat3 matrix{1.0f};  // inverse transpose of the modelview's upper 3x3 (or its cofactor)
+  float rescale = 1.0f;    // RESCALE_NORMAL factor
+};
+NormalTransform make_normal_transform(const glm::mat4& eye_from_object);
+
+// Transforms and lights vertices [first, first + count) into `out` (stride 4 + layout.count).
+void process_vertices(const DrawCall& call, const LightingSetup& lighting,
+                      const VaryingLayout& layout, const NormalTransform& nt, std::size_t first,
+                      std::size_t count, float* out);
+
+}  // namespace shade::detail
