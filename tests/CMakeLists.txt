@@ -1,13 +1,27 @@
+# Test binaries, one per kind (DESIGN.md): unit, analytic, property, golden. Each links the
+# shared helpers in support/ and registers its tests with ctest under a label of its kind.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB SHADE_TEST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/analytic/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_executable(shade_tests ${SHADE_TEST_SOURCES})
-target_include_directories(shade_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})
-target_link_libraries(shade_tests PRIVATE shade GTest::gtest GTest::gtest_main shade_warnings)
-target_compile_definitions(shade_tests PRIVATE
+
+file(GLOB SHADE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(shade_test_support STATIC ${SHADE_TEST_SUPPORT})
+target_include_directories(shade_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})
+target_link_libraries(shade_test_support PUBLIC shade GTest::gtest PRIVATE shade_warnings)
+target_compile_definitions(shade_test_support PUBLIC
   SHADE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden/images"
-  SHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-output")
-gtest_discover_tests(shade_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  SHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-output"
+  SHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SHADE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+foreach(kind unit analytic property golden)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
+  if(sources)
+    add_executable(shade_${kind}_tests ${sources})
+    target_link_libraries(shade_${kind}_tests PRIVATE shade_test_support GTest::gtest_main shade_warnings)
+    gtest_discover_tests(shade_${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind} TIMEOUT 600)
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt AND TARGET shadegl)
+  add_subdirectory(conformance)
+endif()

@@ -27,15 +27,15 @@ Rect TileBins::tile_rect(int index) const {
   return {x, y, std::min(kTileSize, width_ - x), std::min(kTileSize, height_ - y)};
 }
 
-void TileBins::add(const TriangleSetup* t) {
+void TileBins::add(const SetupHeader* t) {
   const int tx0 = t->x0 / kTileSize, tx1 = (t->x1 - 1) / kTileSize;
   const int ty0 = t->y0 / kTileSize, ty1 = (t->y1 - 1) / kTileSize;
-  const bool single = tx0 == tx1 && ty0 == ty1;
+  // A triangle spanning several tiles skips the tiles its edges leave empty.
+  const bool test = !(tx0 == tx1 && ty0 == ty1) && t->kind == SetupKind::Triangle;
   for (int ty = ty0; ty <= ty1; ++ty)
     for (int tx = tx0; tx <= tx1; ++tx) {
       const int index = ty * cols_ + tx;
-      // A triangle spanning several tiles skips the tiles its edges leave empty.
-      if (!single && !may_cover(*t, tile_rect(index))) continue;
+      if (test && !may_cover(*static_cast<const TriangleSetup*>(t), tile_rect(index))) continue;
       bins_[std::size_t(index)].push_back(t);
       ++entries_;
     }

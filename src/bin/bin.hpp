@@ -15,16 +15,16 @@ class TileBins {
 public:
   void resize(int width, int height);  // keeps capacity; drops contents
   void clear();
-  void add(const TriangleSetup* t);
+  void add(const SetupHeader* p);
   int tile_count() const { return cols_ * rows_; }
   Rect tile_rect(int index) const;
-  const std::vector<const TriangleSetup*>& bin(int index) const { return bins_[std::size_t(index)]; }
+  const std::vector<const SetupHeader*>& bin(int index) const { return bins_[std::size_t(index)]; }
   bool empty() const { return entries_ == 0; }
 
 private:
   int width_ = 0, height_ = 0, cols_ = 0, rows_ = 0;
   std::size_t entries_ = 0;
-  std::vector<std::vector<const TriangleSetup*>> bins_;
+  std::vector<std::vector<const SetupHeader*>> bins_;
 };
 
 }  // namespace shade::detail

@@ -1,6 +1,7 @@
 // Sutherland-Hodgman clipping of one triangle in homogeneous clip space (see clip.hpp).
 #include "clip/clip.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace shade::detail {
@@ -79,6 +80,29 @@ int clip_triangle(const ClipPlanes& cp, std::uint32_t mask, const float* a, cons
   }
   std::memcpy(out, buf[cur], bytes * static_cast<std::size_t>(n));
   return n;
+}
+
+bool clip_line(const ClipPlanes& cp, std::uint32_t mask, const float* a, const float* b, int stride,
+               float* out_a, float* out_b) {
+  float t0 = 0.0f, t1 = 1.0f;
+  for (int plane = 0; plane < kClipPlanes; ++plane) {
+    if (!(mask & (1u << plane))) continue;
+    const float da = distance(cp, plane, a), db = distance(cp, plane, b);
+    if (da < 0.0f && db < 0.0f) return false;
+    if (da < 0.0f) t0 = std::max(t0, da / (da - db));
+    else if (db < 0.0f) t1 = std::min(t1, da / (da - db));
+    if (t0 > t1) return false;
+  }
+  for (int k = 0; k < stride; ++k) {
+    out_a[k] = a[k] + t0 * (b[k] - a[k]);
+    out_b[k] = a[k] + t1 * (b[k] - a[k]);
+  }
+  return true;
+}
+
+bool point_in_view_volume(const float* v) {
+  const float w = v[3];
+  return w > 0.0f && v[0] >= -w && v[0] <= w && v[1] >= -w && v[1] <= w && v[2] >= -w && v[2] <= w;
 }
 
 }  // namespace shade::detail

@@ -35,4 +35,12 @@ std::uint32_t outcode(const ClipPlanes& planes, const float* clip_xyzw);
 int clip_triangle(const ClipPlanes& planes, std::uint32_t mask, const float* a, const float* b,
                   const float* c, int stride, float* out, float* scratch);
 
+// Clips segment (a, b) against the planes in `mask`; writes the kept part to out_a, out_b
+// (`stride` floats each). Returns false when nothing is left.
+bool clip_line(const ClipPlanes& planes, std::uint32_t mask, const float* a, const float* b, int stride,
+               float* out_a, float* out_b);
+
+// A point is kept when it lies inside the view volume itself (-w <= x, y, z <= w, w > 0).
+bool point_in_view_volume(const float* clip_xyzw);
+
 }  // namespace shade::detail

@@ -49,6 +49,9 @@ inline void store_color(std::uint8_t* p, const glm::vec4& c, std::uint32_t mask)
   std::memcpy(p, &value, 4);
 }
 
+// Colour from interpolated attribute values (the layout of attribute_offsets()).
+glm::vec4 phong_color(const DrawState& s, bool back_face, const float* values);
+
 glm::vec4 shade_gouraud(const TriangleSetup& t, float fx, float fy);
 glm::vec4 shade_phong(const TriangleSetup& t, float fx, float fy);
 
@@ -59,18 +62,22 @@ inline PixelShader pixel_shader_of(const DrawState& s) {
   return s.pixel_lighting ? PixelShader::Phong : PixelShader::Gouraud;
 }
 
+// The depth test (with write) of spec section 7; false when the fragment is discarded.
+inline bool depth_test_and_write(const DrawState& s, const FramebufferView& fb, int x, int y, float z) {
+  if (!s.depth_test) return true;
+  float* zp = fb.depth_row(y) + x;
+  z = z > s.depth_min ? (z < s.depth_max ? z : s.depth_max) : s.depth_min;
+  if (!depth_passes(s.depth_func, z, *zp)) return false;
+  if (s.depth_write) *zp = z;
+  return true;
+}
+
 // Depth-tests and shades pixel (x, y) of triangle t.
 template <PixelShader S>
 inline void shade_fragment(const TriangleSetup& t, int x, int y, const FramebufferView& fb) {
   const DrawState& s = *t.state;
   const float fx = float(x - t.x0), fy = float(y - t.y0);
-  if (s.depth_test) {
-    float* zp = fb.depth_row(y) + x;
-    float z = t.z.at(fx, fy);
-    z = z > s.depth_min ? (z < s.depth_max ? z : s.depth_max) : s.depth_min;
-    if (!depth_passes(s.depth_func, z, *zp)) return;
-    if (s.depth_write) *zp = z;
-  }
+  if (!depth_test_and_write(s, fb, x, y, t.z.at(fx, fy))) return;
   glm::vec4 c;
   if constexpr (S == PixelShader::Flat) {
     c = t.flat_color;
@@ -78,6 +85,19 @@ inline void shade_fragment(const TriangleSetup& t, int x, int y, const Framebuff
     c = shade_gouraud(t, fx, fy);
   } else {
     c = shade_phong(t, fx, fy);
+  }
+  store_color(fb.color_row(y) + 4 * x, c, s.color_write_mask);
+}
+
+// A fragment of a line or point whose attribute values are already interpolated.
+inline void shade_values_fragment(const DrawState& s, int x, int y, float z, const glm::vec4& flat,
+                                  const float* values, const FramebufferView& fb) {
+  if (!depth_test_and_write(s, fb, x, y, z)) return;
+  glm::vec4 c;
+  switch (pixel_shader_of(s)) {
+    case PixelShader::Flat: c = flat; break;
+    case PixelShader::Gouraud: c = {values[0], values[1], values[2], values[3]}; break;
+    case PixelShader::Phong: c = phong_color(s, false, values); break;
   }
   store_color(fb.color_row(y) + 4 * x, c, s.color_write_mask);
 }

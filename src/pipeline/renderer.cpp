@@ -28,6 +28,10 @@ namespace {
 constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
 constexpr std::size_t kVertexChunk = 4096;
 
+std::size_t vertices_per(Primitive p) {
+  return p == Primitive::Triangles ? 3 : p == Primitive::Lines ? 2 : 1;
+}
+
 bool finite(const glm::mat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
@@ -65,11 +69,11 @@ Status validate_call(const Framebuffer& fb, const DrawCall& c) {
   if (Status s = same(c.colors.size(), "colors"); !s) return s;
   if (Status s = same(c.front_materials.size(), "front_materials"); !s) return s;
   if (Status s = same(c.back_materials.size(), "back_materials"); !s) return s;
-  if (c.primitive != Primitive::Triangles)
-    return Status::error("draw: only triangles are rasterized by this version");
   const std::size_t count = c.indices.empty() ? n : c.indices.size();
-  if (count % 3 != 0)
-    return Status::error("draw: " + std::to_string(count) + " vertices do not make whole triangles");
+  const std::size_t per = vertices_per(c.primitive);
+  if (count % per != 0)
+    return Status::error("draw: " + std::to_string(count) + " vertices do not make whole " +
+                         (per == 3 ? "triangles" : "lines"));
   for (std::size_t i = 0; i < c.indices.size(); ++i)
     if (c.indices[i] >= n)
       return Status::error("draw: index " + std::to_string(c.indices[i]) + " at position " +
@@ -102,12 +106,12 @@ struct Renderer::Impl {
   ThreadPool pool;
   FrameArena arena;
   Framebuffer* target = nullptr;
-  std::vector<const TriangleSetup*> in_order;  // reference back end
+  std::vector<const SetupHeader*> in_order;  // reference back end
   TileBins bins;
   RenderStats stats;
   std::vector<float> clip_scratch;
 
-  void emit(const TriangleSetup* t) {
+  void emit(const SetupHeader* t) {
     ++stats.triangles_drawn;
     if (backend == Backend::Reference)
       in_order.push_back(t);
@@ -119,12 +123,12 @@ struct Renderer::Impl {
     if (!target) return;
     const FramebufferView fb = view_of(*target);
     if (backend == Backend::Reference) {
-      for (const TriangleSetup* t : in_order) raster_reference(*t, fb);
+      for (const SetupHeader* t : in_order) raster_primitive_reference(*t, fb);
       in_order.clear();
     } else if (!bins.empty()) {
       pool.parallel_for(bins.tile_count(), [&](int tile, int) {
         const Rect r = bins.tile_rect(tile);
-        for (const TriangleSetup* t : bins.bin(tile)) raster_tile(*t, r, fb);
+        for (const SetupHeader* t : bins.bin(tile)) raster_primitive_tile(*t, r, fb);
       });
       bins.clear();
     }
@@ -151,7 +155,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
 
   const std::size_t n = c.positions.empty() ? c.positions3.size() : c.positions.size();
   const std::size_t count = c.indices.empty() ? n : c.indices.size();
-  stats.triangles_in += count / 3;
+  stats.triangles_in += count / vertices_per(c.primitive);
   if (count == 0) return Status::success();
 
   // Per-draw state.
@@ -228,18 +232,53 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   clip_scratch.resize(std::size_t(3 * kMaxClipVertices * stride));
   float* poly = clip_scratch.data();
   float* scratch = poly + kMaxClipVertices * stride;
+  auto index = [&](std::size_t i) { return c.indices.empty() ? std::uint32_t(i) : c.indices[i]; };
+  auto vertex = [&](std::uint32_t i) { return verts + std::size_t(i) * std::size_t(stride); };
+  constexpr std::uint32_t kNonFinite = 0x80000000u;
+  if (c.primitive == Primitive::Points) {
+    for (std::size_t p = 0; p < count; ++p) {
+      const std::uint32_t i = index(p);
+      if (codes[i] & kNonFinite) {
+        ++stats.triangles_dropped;
+        continue;
+      }
+      if (!point_in_view_volume(vertex(i))) continue;
+      if (const PointSetup* s = setup_point(arena, st, vertex(i))) emit(s);
+    }
+    return Status::success();
+  }
+  if (c.primitive == Primitive::Lines) {
+    for (std::size_t p = 0; p + 1 < count; p += 2) {
+      const std::uint32_t i0 = index(p), i1 = index(p + 1);
+      const std::uint32_t o0 = codes[i0], o1 = codes[i1];
+      if ((o0 | o1) & kNonFinite) {
+        ++stats.triangles_dropped;
+        continue;
+      }
+      if (o0 & o1) continue;
+      const float* a = vertex(i0);
+      const float* b = vertex(i1);
+      if (o0 | o1) {
+        if (!clip_line(planes, o0 | o1, a, b, stride, poly, poly + stride)) continue;
+        ++stats.triangles_clipped;
+        if (const LineSetup* l = setup_line(arena, st, poly, poly + stride, b)) emit(l);
+      } else if (const LineSetup* l = setup_line(arena, st, a, b, b)) {
+        emit(l);
+      }
+    }
+    return Status::success();
+  }
   for (std::size_t p = 0; p + 2 < count; p += 3) {
-    std::uint32_t idx[3];
-    for (int k = 0; k < 3; ++k) idx[k] = c.indices.empty() ? std::uint32_t(p + std::size_t(k)) : c.indices[p + std::size_t(k)];
-    const std::uint32_t o0 = codes[idx[0]], o1 = codes[idx[1]], o2 = codes[idx[2]];
-    if ((o0 | o1 | o2) & 0x80000000u) {
+    const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
+    const std::uint32_t o0 = codes[i0], o1 = codes[i1], o2 = codes[i2];
+    if ((o0 | o1 | o2) & kNonFinite) {
       ++stats.triangles_dropped;
       continue;
     }
     if (o0 & o1 & o2) continue;  // entirely outside one plane
-    const float* v0 = verts + std::size_t(idx[0]) * std::size_t(stride);
-    const float* v1 = verts + std::size_t(idx[1]) * std::size_t(stride);
-    const float* v2 = verts + std::size_t(idx[2]) * std::size_t(stride);
+    const float* v0 = vertex(i0);
+    const float* v1 = vertex(i1);
+    const float* v2 = vertex(i2);
     if ((o0 | o1 | o2) == 0) {
       if (const TriangleSetup* t = setup_triangle(arena, st, v0, v1, v2, v2, stats.triangles_culled)) emit(t);
       continue;

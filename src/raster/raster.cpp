@@ -5,6 +5,7 @@
 #include "fragment/fragment.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace shade::detail {
 namespace {
@@ -59,6 +60,51 @@ void raster_tile(const TriangleSetup& t, const Rect& tile, const FramebufferView
     case PixelShader::Flat: tile_loop<PixelShader::Flat>(t, x0, y0, x1, y1, fb); break;
     case PixelShader::Gouraud: tile_loop<PixelShader::Gouraud>(t, x0, y0, x1, y1, fb); break;
     case PixelShader::Phong: tile_loop<PixelShader::Phong>(t, x0, y0, x1, y1, fb); break;
+  }
+}
+
+void raster_line(const LineSetup& l, const Rect& area, const FramebufferView& fb) {
+  const DrawState& s = *l.state;
+  const int major_lo = l.x_major ? area.x : area.y, major_hi = l.x_major ? area.x + area.width : area.y + area.height;
+  const int minor_lo = l.x_major ? area.y : area.x, minor_hi = l.x_major ? area.y + area.height : area.x + area.width;
+  const int begin = std::max(l.major_begin, major_lo), end = std::min(l.major_end, major_hi);
+  const int a = l.x_major ? 0 : 1, b = 1 - a;
+  const float span = l.end[a] - l.start[a];
+  float values[kMaxVaryings];
+  for (int i = begin; i < end; ++i) {
+    // Window-space parameter of the pixel centre along the segment.
+    const float s_lin = (float(i) + 0.5f - l.start[a]) / span;
+    const float minor = l.start[b] + s_lin * (l.end[b] - l.start[b]);
+    const float fm = std::floor(minor);
+    if (!(fm >= float(minor_lo) && fm < float(minor_hi))) continue;
+    const int m = int(fm);
+    const float z = l.z0 + s_lin * (l.z1 - l.z0);
+    // Perspective-correct weight of the end point.
+    const float wt = s_lin * l.inv_w1 / ((1.0f - s_lin) * l.inv_w0 + s_lin * l.inv_w1);
+    for (int k = 0; k < l.attribute_count; ++k) values[k] = l.attributes[2 * k] + wt * l.attributes[2 * k + 1];
+    shade_values_fragment(s, l.x_major ? i : m, l.x_major ? m : i, z, l.flat_color, values, fb);
+  }
+}
+
+void raster_point(const PointSetup& p, const Rect& area, const FramebufferView& fb) {
+  if (p.x0 < area.x || p.x0 >= area.x + area.width || p.y0 < area.y || p.y0 >= area.y + area.height) return;
+  shade_values_fragment(*p.state, p.x0, p.y0, p.z, p.flat_color, p.attributes, fb);
+}
+
+void raster_primitive_tile(const SetupHeader& p, const Rect& tile, const FramebufferView& fb) {
+  switch (p.kind) {
+    case SetupKind::Triangle: raster_tile(static_cast<const TriangleSetup&>(p), tile, fb); break;
+    case SetupKind::Line: raster_line(static_cast<const LineSetup&>(p), tile, fb); break;
+    case SetupKind::Point: raster_point(static_cast<const PointSetup&>(p), tile, fb); break;
+  }
+}
+
+void raster_primitive_reference(const SetupHeader& p, const FramebufferView& fb) {
+  const Rect everything{p.x0, p.y0, p.x1 - p.x0, p.y1 - p.y0};
+  switch (p.kind) {
+    case SetupKind::Triangle: raster_reference(static_cast<const TriangleSetup&>(p), fb); break;
+    case SetupKind::Line: raster_line(static_cast<const LineSetup&>(p), everything, fb); break;
+    case SetupKind::Point: raster_point(static_cast<const PointSetup&>(p), everything, fb); break;
   }
 }
 

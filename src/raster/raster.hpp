@@ -12,6 +12,14 @@ namespace shade::detail {
 void raster_reference(const TriangleSetup& t, const FramebufferView& fb);
 void raster_tile(const TriangleSetup& t, const Rect& tile, const FramebufferView& fb);
 
+// Lines and points (the same code serves both back ends; `area` limits the pixels written).
+void raster_line(const LineSetup& l, const Rect& area, const FramebufferView& fb);
+void raster_point(const PointSetup& p, const Rect& area, const FramebufferView& fb);
+
+// Any primitive: in one tile, or (reference) everywhere.
+void raster_primitive_tile(const SetupHeader& p, const Rect& tile, const FramebufferView& fb);
+void raster_primitive_reference(const SetupHeader& p, const FramebufferView& fb);
+
 // True when the reduced edge equations leave some pixel of `r` possibly covered (a
 // conservative test of the rectangle's corners against each edge, used by binning).
 bool may_cover(const TriangleSetup& t, const Rect& r);

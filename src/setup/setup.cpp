@@ -23,7 +23,130 @@ std::int32_t snap(double window) {
   return static_cast<std::int32_t>(s);
 }
 
+void window_of(const DrawState& st, const float* v, double& x, double& y, double& z, double& inv_w) {
+  inv_w = 1.0 / double(v[3]);
+  x = (double(v[0]) * inv_w + 1.0) * 0.5 * double(st.vw) + double(st.vx);
+  y = (double(v[1]) * inv_w + 1.0) * 0.5 * double(st.vh) + double(st.vy);
+  const double n = st.depth_near, f = st.depth_far;
+  z = (double(v[2]) * inv_w * (f - n) + (n + f)) * 0.5;
+}
+
+float* copy_attributes(FrameArena& arena, const int* offsets, int n, const float* a, const float* b) {
+  if (n == 0) return nullptr;
+  float* out = arena.allocate_array<float>(std::size_t(b ? 2 : 1) * std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    if (b) {
+      out[2 * i] = a[4 + offsets[i]];
+      out[2 * i + 1] = b[4 + offsets[i]] - a[4 + offsets[i]];
+    } else {
+      out[i] = a[4 + offsets[i]];
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+int attribute_offsets(const DrawState& st, bool back_face, int* offsets) {
+  const VaryingLayout& L = st.layout;
+  int n = 0;
+  auto add = [&](int first, int count) {
+    for (int i = 0; i < count; ++i) offsets[n++] = first + i;
+  };
+  if (st.shading == Shading::Flat) return 0;
+  if (!st.pixel_lighting) {
+    add((back_face && L.back_color >= 0) ? L.back_color : L.front_color, 4);
+    return n;
+  }
+  add(L.eye, 3);
+  add(L.normal, 3);
+  if (L.front_material >= 0)
+    add((back_face && L.back_material >= 0) ? L.back_material : L.front_material, kMaterialFloats);
+  else if (L.color >= 0)
+    add(L.color, 4);
+  return n;
+}
+
+const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float* a, const float* b,
+                            const float* provoking) {
+  double ax, ay, az, aw, bx, by, bz, bw;
+  window_of(st, a, ax, ay, az, aw);
+  window_of(st, b, bx, by, bz, bw);
+  const double dx = bx - ax, dy = by - ay;
+  if (dx == 0.0 && dy == 0.0) return nullptr;
+  const bool x_major = std::fabs(dx) >= std::fabs(dy);
+  const double s = x_major ? ax : ay, e = x_major ? bx : by;
+  // Pixel centres i + 0.5 in [s, e) going up, or in (e, s] going down.
+  std::int64_t begin, end;
+  if (e > s) {
+    begin = std::int64_t(std::ceil(s - 0.5));
+    end = std::int64_t(std::ceil(e - 0.5));
+  } else {
+    begin = std::int64_t(std::floor(e - 0.5)) + 1;
+    end = std::int64_t(std::floor(s - 0.5)) + 1;
+  }
+  const Rect& r = st.raster_rect;
+  const std::int64_t lo = x_major ? r.x : r.y, hi = x_major ? r.x + r.width : r.y + r.height;
+  begin = std::max(begin, lo);
+  end = std::min(end, hi);
+  if (begin >= end) return nullptr;
+  auto* l = arena.make<LineSetup>();
+  l->state = &st;
+  l->kind = SetupKind::Line;
+  l->x_major = x_major;
+  l->major_begin = std::int32_t(begin);
+  l->major_end = std::int32_t(end);
+  l->start[0] = float(ax); l->start[1] = float(ay);
+  l->end[0] = float(bx); l->end[1] = float(by);
+  l->z0 = float(az); l->z1 = float(bz);
+  l->inv_w0 = float(aw); l->inv_w1 = float(bw);
+  // Bounds: the major range and the minor extent of the whole segment, inside the raster rect.
+  const double minor_lo = std::floor(std::min(x_major ? ay : ax, x_major ? by : bx)) - 1;
+  const double minor_hi = std::floor(std::max(x_major ? ay : ax, x_major ? by : bx)) + 2;
+  const std::int32_t mlo = std::int32_t(std::max(minor_lo, -1e9)), mhi = std::int32_t(std::min(minor_hi, 1e9));
+  if (x_major) {
+    l->x0 = l->major_begin; l->x1 = l->major_end;
+    l->y0 = std::max(mlo, r.y); l->y1 = std::min(mhi, r.y + r.height);
+  } else {
+    l->y0 = l->major_begin; l->y1 = l->major_end;
+    l->x0 = std::max(mlo, r.x); l->x1 = std::min(mhi, r.x + r.width);
+  }
+  if (l->x0 >= l->x1 || l->y0 >= l->y1) return nullptr;
+  int offsets[kMaxVaryings];
+  const int n = attribute_offsets(st, false, offsets);
+  l->attribute_count = n;
+  l->attributes = copy_attributes(arena, offsets, n, a, b);
+  l->flat_color = glm::vec4(0.0f);
+  if (st.shading == Shading::Flat) {
+    const float* p = provoking + 4 + st.layout.front_color;
+    l->flat_color = {p[0], p[1], p[2], p[3]};
+  }
+  return l;
+}
+
+const PointSetup* setup_point(FrameArena& arena, const DrawState& st, const float* v) {
+  double x, y, z, iw;
+  window_of(st, v, x, y, z, iw);
+  const double px = std::floor(x), py = std::floor(y);
+  const Rect& r = st.raster_rect;
+  if (!(px >= r.x && px < r.x + r.width && py >= r.y && py < r.y + r.height)) return nullptr;
+  auto* p = arena.make<PointSetup>();
+  p->state = &st;
+  p->kind = SetupKind::Point;
+  p->x0 = std::int32_t(px); p->y0 = std::int32_t(py);
+  p->x1 = p->x0 + 1; p->y1 = p->y0 + 1;
+  p->z = float(z);
+  int offsets[kMaxVaryings];
+  const int n = attribute_offsets(st, false, offsets);
+  p->attribute_count = n;
+  p->attributes = copy_attributes(arena, offsets, n, v, nullptr);
+  p->flat_color = glm::vec4(0.0f);
+  if (st.shading == Shading::Flat) {
+    const float* c = v + 4 + st.layout.front_color;
+    p->flat_color = {c[0], c[1], c[2], c[3]};
+  }
+  return p;
+}
 
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const float* va,
                                     const float* vb, const float* vc, const float* provoking,
@@ -81,6 +204,7 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
 
   auto* t = arena.make<TriangleSetup>();
   t->state = &st;
+  t->kind = SetupKind::Triangle;
   t->x0 = x0; t->y0 = y0; t->x1 = x1; t->y1 = y1;
   t->back_face = !front;
   double lambda0[3], lambda_dx[3], lambda_dy[3];  // l_k at (x0, y0) and per pixel
@@ -131,28 +255,14 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
   t->bw2 = plane(only2);
 
   // Attributes of the face this triangle shows.
-  const VaryingLayout& L = st.layout;
   int offsets[kMaxVaryings];
-  int n = 0;
-  auto add = [&](int first, int count) {
-    for (int i = 0; i < count; ++i) offsets[n++] = first + i;
-  };
+  const int n = attribute_offsets(st, t->back_face, offsets);
   t->flat_color = glm::vec4(0.0f);
-  if (st.shading == Shading::Flat || !st.pixel_lighting) {
+  if (st.shading == Shading::Flat) {
+    const VaryingLayout& L = st.layout;
     const int color = (t->back_face && L.back_color >= 0) ? L.back_color : L.front_color;
-    if (st.shading == Shading::Flat) {
-      const float* p = provoking + 4 + color;
-      t->flat_color = {p[0], p[1], p[2], p[3]};
-    } else {
-      add(color, 4);
-    }
-  } else {
-    add(L.eye, 3);
-    add(L.normal, 3);
-    if (L.front_material >= 0)
-      add((t->back_face && L.back_material >= 0) ? L.back_material : L.front_material, kMaterialFloats);
-    else if (L.color >= 0)
-      add(L.color, 4);
+    const float* p = provoking + 4 + color;
+    t->flat_color = {p[0], p[1], p[2], p[3]};
   }
   t->attribute_count = n;
   float* attr = n ? arena.allocate_array<float>(3 * static_cast<std::size_t>(n)) : nullptr;

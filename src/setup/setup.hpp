@@ -46,10 +46,17 @@ struct Plane {
   float at(float fx, float fy) const { return c + dx * fx + dy * fy; }
 };
 
-struct TriangleSetup {
+enum class SetupKind : std::uint8_t { Triangle, Line, Point };
+
+// What every set-up primitive starts with; bins hold pointers to it.
+struct SetupHeader {
   const DrawState* state;
   // Pixel bounds [x0, x1) x [y0, y1), already inside state->raster_rect.
   std::int32_t x0, y0, x1, y1;
+  SetupKind kind;
+};
+
+struct TriangleSetup : SetupHeader {
   // Edge k (opposite vertex k) in reduced form: pixel (x, y) is covered when
   // c[k] + a[k] * x + b[k] * y > 0 for all k. Exactly equivalent to the 24.8 edge function at
   // the pixel centre with the tie rule (see setup.cpp).
@@ -72,6 +79,37 @@ struct TriangleSetup {
 // Sets up one (clipped) triangle; returns nullptr when it covers no pixel centre, is culled or
 // has zero area. `provoking` is the varyings of the vertex whose colour a Flat triangle takes.
 // `stats_culled` is incremented for culled and zero-area triangles.
+// A line segment, rasterized by the diamond-exit rule in its common form: along the major
+// axis, every pixel whose centre lies in [start, end) (in the direction of travel) gets one
+// fragment, in the row (or column) that contains the line at that centre. Depth is linear in
+// window space, attributes perspective-correct along the segment.
+struct LineSetup : SetupHeader {
+  bool x_major;
+  std::int32_t major_begin, major_end;  // pixel indices [begin, end) along the major axis
+  float start[2], end[2];               // window x, y of the endpoints
+  float z0, z1;                         // window depth at the endpoints
+  float inv_w0, inv_w1;                 // 1 / w_clip at the endpoints
+  glm::vec4 flat_color;
+  int attribute_count;
+  const float* attributes;  // per attribute: value at the start, difference to the end
+};
+
+// A point of size 1: the pixel containing its window position.
+struct PointSetup : SetupHeader {
+  float z;
+  glm::vec4 flat_color;
+  int attribute_count;
+  const float* attributes;  // the vertex's values
+};
+
+// Attribute offsets (into a vertex's varyings) a primitive of this state interpolates, for the
+// face it shows. Returns the count written to `offsets` (at most kMaxVaryings).
+int attribute_offsets(const DrawState& st, bool back_face, int* offsets);
+
+const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float* a, const float* b,
+                            const float* provoking);
+const PointSetup* setup_point(FrameArena& arena, const DrawState& st, const float* v);
+
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, const float* a,
                                     const float* b, const float* c, const float* provoking,
                                     std::uint64_t& stats_culled);

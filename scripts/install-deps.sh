@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages shade needs to build, test and benchmark (as root, through
+# apt-get), skipping those already present. Mesa's OSMesa is a test reference only.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libassimp-dev libsdl2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev libgl-dev
+  assimp-testmodels glmark2-data
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
