@@ -15,3 +15,12 @@ target_link_libraries(shade PUBLIC glm::glm Threads::Threads PRIVATE $<BUILD_INT
 if(SHADE_SIMD)
   target_compile_definitions(shade PRIVATE SHADE_SIMD=1)
 endif()
+
+# The OpenGL 1.x layer over the C++ API (libshadegl, shared and static).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl/CMakeLists.txt)
+  add_subdirectory(gl)
+endif()
+# Model import (Assimp), scene files.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+  add_subdirectory(io)
+endif()
