@@ -14,6 +14,8 @@ option(SHADE_BUILD_TESTS "Build the test suite" ON)
 option(SHADE_BUILD_BENCH "Build the benchmarks" OFF)
 option(SHADE_BUILD_APPS "Build the command-line renderer" ON)
 option(SHADE_BUILD_VIEWER "Build the SDL2 viewer" OFF)
+option(SHADE_BUILD_GL "Build the OpenGL 1.x layer (libshadegl)" ON)
+option(SHADE_BUILD_IO "Build model import (Assimp) and scene files" ON)
 option(SHADE_SIMD "Build the run-time selected SIMD paths (off: scalar only)" ON)
 option(SHADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -27,6 +27,15 @@ Rect TileBins::tile_rect(int index) const {
   return {x, y, std::min(kTileSize, width_ - x), std::min(kTileSize, height_ - y)};
 }
 
+void TileBins::append(int tile, const TileBins& other) {
+  const auto& src = other.bins_[std::size_t(tile)];
+  if (src.empty()) return;
+  auto& dst = bins_[std::size_t(tile)];
+  dst.insert(dst.end(), src.begin(), src.end());
+  // Counted by the caller's thread per tile; only emptiness is read from entries_.
+  __atomic_fetch_add(&entries_, src.size(), __ATOMIC_RELAXED);
+}
+
 void TileBins::add(const SetupHeader* t) {
   const int tx0 = t->x0 / kTileSize, tx1 = (t->x1 - 1) / kTileSize;
   const int ty0 = t->y0 / kTileSize, ty1 = (t->y1 - 1) / kTileSize;

@@ -16,6 +16,8 @@ public:
   void resize(int width, int height);  // keeps capacity; drops contents
   void clear();
   void add(const SetupHeader* p);
+  // Appends the entries `other` (same grid) holds for one tile.
+  void append(int tile, const TileBins& other);
   int tile_count() const { return cols_ * rows_; }
   Rect tile_rect(int index) const;
   const std::vector<const SetupHeader*>& bin(int index) const { return bins_[std::size_t(index)]; }

@@ -125,4 +125,35 @@ glm::vec4 light_surface(const LightingSetup& s, const SurfaceMaterial& m, const 
   return {rgb, std::clamp(m.alpha, 0.0f, 1.0f)};
 }
 
+KernelLighting kernel_lighting(const LightingSetup& s, KernelLight* out) {
+  int n = 0;
+  for (const EyeLight& e : s.lights) {
+    KernelLight& k = out[n++];
+    for (int c = 0; c < 3; ++c) {
+      k.position[c] = e.position[c];
+      k.ambient[c] = e.ambient[c];
+      k.diffuse[c] = e.diffuse[c];
+      k.specular[c] = e.specular[c];
+      k.spot_direction[c] = e.spot_direction[c];
+      k.halfway[c] = e.infinite_halfway[c];
+    }
+    k.spot_cos_cutoff = e.spot_cos_cutoff;
+    k.spot_exponent = e.spot_exponent;
+    k.k0 = e.k0;
+    k.k1 = e.k1;
+    k.k2 = e.k2;
+    k.directional_spot = e.directional_spot;
+    k.positional = e.positional;
+    k.spot = e.spot;
+    k.attenuated = e.attenuated;
+  }
+  KernelLighting k;
+  k.lights = out;
+  k.count = n;
+  for (int c = 0; c < 3; ++c) k.global_ambient[c] = s.global_ambient[c];
+  k.local_viewer = s.local_viewer;
+  k.separate_specular = s.separate_specular;
+  return k;
+}
+
 }  // namespace shade::detail

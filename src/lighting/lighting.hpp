@@ -2,6 +2,8 @@
 // point. Shared by vertex lighting (flat, Gouraud) and pixel lighting (Phong). Scalar reference.
 #pragma once
 
+#include "kernels/kernels.hpp"
+
 #include <shade/shade.hpp>
 
 #include <span>
@@ -63,5 +65,8 @@ struct LightTerms {
 };
 LightTerms light_terms(const LightingSetup& setup, const SurfaceMaterial& m,
                       const glm::vec3& eye_position, const glm::vec3& normal);
+
+// The flat form the SIMD kernels read; `lights` has room for setup.lights.size() entries.
+KernelLighting kernel_lighting(const LightingSetup& setup, KernelLight* lights);
 
 }  // namespace shade::detail

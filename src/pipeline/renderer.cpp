@@ -8,6 +8,7 @@
 #include "framebuffer/framebuffer_view.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/raster.hpp"
+#include "raster/tile.hpp"
 #include "setup/setup.hpp"
 #include "vertex/vertex.hpp"
 
@@ -27,6 +28,8 @@ namespace {
 // Flush when the frame's setups and vertices pass this size, to bound memory.
 constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
 constexpr std::size_t kVertexChunk = 4096;
+// Draws with fewer triangles are set up on the calling thread.
+constexpr std::size_t kParallelSetupTriangles = 4096;
 
 std::size_t vertices_per(Primitive p) {
   return p == Primitive::Triangles ? 3 : p == Primitive::Lines ? 2 : 1;
@@ -99,7 +102,10 @@ struct Renderer::Impl {
   explicit Impl(const RendererOptions& o)
       : backend(resolve_backend(o.backend)),
         threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency())),
-        pool(backend == Backend::Reference ? 1 : threads) {}
+        pool(backend == Backend::Reference ? 1 : threads) {
+    for (int i = 1; i < pool.size(); ++i) worker_arenas.push_back(std::make_unique<FrameArena>());
+    for (int i = 0; i < pool.size(); ++i) tile_scratch.push_back(std::make_unique<TileScratch>());
+  }
 
   Backend backend;
   int threads;
@@ -110,6 +116,13 @@ struct Renderer::Impl {
   TileBins bins;
   RenderStats stats;
   std::vector<float> clip_scratch;
+  // Parallel setup of large draws: one arena per worker thread beyond the caller (the caller
+  // uses `arena`), one set of bins per task (tasks are contiguous primitive ranges, merged into
+  // `bins` in range order, so submission order is kept).
+  std::vector<std::unique_ptr<FrameArena>> worker_arenas;
+  std::vector<TileBins> task_bins;
+  std::vector<std::unique_ptr<TileScratch>> tile_scratch;  // one per worker
+  FrameArena& arena_of(int worker) { return worker == 0 ? arena : *worker_arenas[std::size_t(worker - 1)]; }
 
   void emit(const SetupHeader* t) {
     ++stats.triangles_drawn;
@@ -126,13 +139,13 @@ struct Renderer::Impl {
       for (const SetupHeader* t : in_order) raster_primitive_reference(*t, fb);
       in_order.clear();
     } else if (!bins.empty()) {
-      pool.parallel_for(bins.tile_count(), [&](int tile, int) {
-        const Rect r = bins.tile_rect(tile);
-        for (const SetupHeader* t : bins.bin(tile)) raster_primitive_tile(*t, r, fb);
+      pool.parallel_for(bins.tile_count(), [&](int tile, int worker) {
+        rasterize_tile(bins.bin(tile), bins.tile_rect(tile), fb, *tile_scratch[std::size_t(worker)]);
       });
       bins.clear();
     }
     arena.reset();
+    for (auto& a : worker_arenas) a->reset();
   }
 
   void bind(Framebuffer& fb) {
@@ -142,6 +155,8 @@ struct Renderer::Impl {
     bound_width = fb.width();
     bound_height = fb.height();
     bins.resize(fb.width(), fb.height());
+    task_bins.resize(std::size_t(pool.size()));
+    for (TileBins& b : task_bins) b.resize(fb.width(), fb.height());
   }
   int bound_width = 0, bound_height = 0;
 
@@ -151,7 +166,11 @@ struct Renderer::Impl {
 Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   if (Status s = validate_call(fb, c); !s) return s;
   bind(fb);
-  if (arena.bytes_used() > kArenaFlushBytes) flush();
+  {
+    std::size_t used = arena.bytes_used();
+    for (auto& a : worker_arenas) used += a->bytes_used();
+    if (used > kArenaFlushBytes) flush();
+  }
 
   const std::size_t n = c.positions.empty() ? c.positions3.size() : c.positions.size();
   const std::size_t count = c.indices.empty() ? n : c.indices.size();
@@ -208,11 +227,33 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   st.color_material_front = c.color_material.enabled && c.color_material.face != Face::Back;
   st.color_material_back = c.color_material.enabled && c.color_material.face != Face::Front;
   st.color_material_mode = c.color_material.mode;
+  {
+    KernelLight* kl = arena.allocate_array<KernelLight>(st.lighting.lights.size());
+    st.kernel_lighting = kernel_lighting(st.lighting, kl);
+    pack_material(st.front_material, st.front_packed);
+    pack_material(st.back_material, st.back_packed);
+    const bool full_mask = st.color_write_mask == 0xffffffffu;
+    KernelRasterState& rs = st.raster;
+    rs.mode = st.color_write_mask == 0            ? kRasterDepthOnly
+              : c.shading == Shading::Flat        ? kRasterFlat
+              : st.pixel_lighting                 ? kRasterDeferred
+                                                  : kRasterGouraud;
+    // Deferred Phong lights the last writer of a pixel in full; a partial colour mask would
+    // need the colour underneath, so that case takes the scalar path.
+    st.use_kernel = !(rs.mode == kRasterDeferred && !full_mask);
+    rs.depth_test = st.depth_test;
+    rs.depth_write = st.depth_write;
+    rs.depth_func = static_cast<std::int32_t>(st.depth_func);
+    rs.color_mask = st.color_write_mask;
+    rs.depth_min = st.depth_min;
+    rs.depth_max = st.depth_max;
+  }
 
   // Vertex stage, in chunks on the pool.
   const int stride = 4 + st.layout.count;
   float* verts = arena.allocate_array<float>(n * std::size_t(stride));
   std::uint32_t* codes = arena.allocate_array<std::uint32_t>(n);
+  WindowVertex* windows = arena.allocate_array<WindowVertex>(n);
   const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, fb.width(), fb.height());
   const NormalTransform nt = make_normal_transform(c.eye_from_object);
   const int chunks = int((n + kVertexChunk - 1) / kVertexChunk);
@@ -225,13 +266,13 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       const float* v = out + k * std::size_t(stride);
       const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
       codes[first + k] = ok ? outcode(planes, v) : 0x80000000u;
+      if (codes[first + k] == 0) windows[first + k] = window_vertex(st, v);
     }
   });
 
   // Primitive assembly, clipping and setup, in submission order.
-  clip_scratch.resize(std::size_t(3 * kMaxClipVertices * stride));
+  clip_scratch.resize(std::size_t(2 * stride));
   float* poly = clip_scratch.data();
-  float* scratch = poly + kMaxClipVertices * stride;
   auto index = [&](std::size_t i) { return c.indices.empty() ? std::uint32_t(i) : c.indices[i]; };
   auto vertex = [&](std::uint32_t i) { return verts + std::size_t(i) * std::size_t(stride); };
   constexpr std::uint32_t kNonFinite = 0x80000000u;
@@ -268,28 +309,64 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
     }
     return Status::success();
   }
-  for (std::size_t p = 0; p + 2 < count; p += 3) {
-    const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
-    const std::uint32_t o0 = codes[i0], o1 = codes[i1], o2 = codes[i2];
-    if ((o0 | o1 | o2) & kNonFinite) {
-      ++stats.triangles_dropped;
-      continue;
+  // Triangles [first, last) into `sink`, with their own arena, clip scratch and counters.
+  auto setup_range = [&](std::size_t first, std::size_t last, FrameArena& a, RenderStats& counts, auto&& sink) {
+    float local_scratch[3 * kMaxClipVertices * (4 + kMaxVaryings)];
+    float* cpoly = local_scratch;
+    float* cscratch = local_scratch + kMaxClipVertices * stride;
+    for (std::size_t t = first; t < last; ++t) {
+      const std::size_t p = 3 * t;
+      const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
+      const std::uint32_t o0 = codes[i0], o1 = codes[i1], o2 = codes[i2];
+      if ((o0 | o1 | o2) & kNonFinite) {
+        ++counts.triangles_dropped;
+        continue;
+      }
+      if (o0 & o1 & o2) continue;  // entirely outside one plane
+      const float* v0 = vertex(i0);
+      const float* v1 = vertex(i1);
+      const float* v2 = vertex(i2);
+      if ((o0 | o1 | o2) == 0) {
+        if (const TriangleSetup* tri = setup_triangle(a, st, windows[i0], windows[i1], windows[i2], v0, v1, v2, v2,
+                                                      counts.triangles_culled))
+          sink(tri);
+        continue;
+      }
+      ++counts.triangles_clipped;
+      const int m = clip_triangle(planes, o0 | o1 | o2, v0, v1, v2, stride, cpoly, cscratch);
+      for (int k = 1; k + 1 < m; ++k) {
+        if (const TriangleSetup* tri = setup_triangle(a, st, cpoly, cpoly + k * stride, cpoly + (k + 1) * stride, v2,
+                                                      counts.triangles_culled))
+          sink(tri);
+      }
     }
-    if (o0 & o1 & o2) continue;  // entirely outside one plane
-    const float* v0 = vertex(i0);
-    const float* v1 = vertex(i1);
-    const float* v2 = vertex(i2);
-    if ((o0 | o1 | o2) == 0) {
-      if (const TriangleSetup* t = setup_triangle(arena, st, v0, v1, v2, v2, stats.triangles_culled)) emit(t);
-      continue;
-    }
-    ++stats.triangles_clipped;
-    const int m = clip_triangle(planes, o0 | o1 | o2, v0, v1, v2, stride, poly, scratch);
-    for (int k = 1; k + 1 < m; ++k) {
-      if (const TriangleSetup* t = setup_triangle(arena, st, poly, poly + k * stride, poly + (k + 1) * stride, v2,
-                                                  stats.triangles_culled))
-        emit(t);
-    }
+  };
+  const std::size_t triangles = count / 3;
+  const int tasks = pool.size();
+  if (backend == Backend::Reference || tasks == 1 || triangles < kParallelSetupTriangles) {
+    setup_range(0, triangles, arena, stats, [&](const SetupHeader* t) { emit(t); });
+    return Status::success();
+  }
+  std::vector<RenderStats> task_stats(static_cast<std::size_t>(tasks));
+  pool.parallel_for(tasks, [&](int task, int worker) {
+    const std::size_t first = triangles * std::size_t(task) / std::size_t(tasks);
+    const std::size_t last = triangles * std::size_t(task + 1) / std::size_t(tasks);
+    TileBins& local = task_bins[std::size_t(task)];
+    RenderStats& counts = task_stats[std::size_t(task)];
+    setup_range(first, last, arena_of(worker), counts, [&](const SetupHeader* t) {
+      ++counts.triangles_drawn;
+      local.add(t);
+    });
+  });
+  pool.parallel_for(bins.tile_count(), [&](int tile, int) {
+    for (TileBins& local : task_bins) bins.append(tile, local);
+  });
+  for (TileBins& local : task_bins) local.clear();
+  for (const RenderStats& t : task_stats) {
+    stats.triangles_drawn += t.triangles_drawn;
+    stats.triangles_culled += t.triangles_culled;
+    stats.triangles_clipped += t.triangles_clipped;
+    stats.triangles_dropped += t.triangles_dropped;
   }
   return Status::success();
 }

@@ -11,10 +11,6 @@
 namespace shade::detail {
 namespace {
 
-std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
-  std::int64_t q = n / d;
-  return (n % d != 0 && n < 0) ? q - 1 : q;
-}
 
 std::int32_t snap(double window) {
   // Round to nearest 1/256 pixel. The guard band keeps |window| < 2^15.
@@ -90,7 +86,7 @@ const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float*
   begin = std::max(begin, lo);
   end = std::min(end, hi);
   if (begin >= end) return nullptr;
-  auto* l = arena.make<LineSetup>();
+  auto* l = new (arena.allocate(sizeof(LineSetup), alignof(LineSetup))) LineSetup;
   l->state = &st;
   l->kind = SetupKind::Line;
   l->x_major = x_major;
@@ -130,7 +126,7 @@ const PointSetup* setup_point(FrameArena& arena, const DrawState& st, const floa
   const double px = std::floor(x), py = std::floor(y);
   const Rect& r = st.raster_rect;
   if (!(px >= r.x && px < r.x + r.width && py >= r.y && py < r.y + r.height)) return nullptr;
-  auto* p = arena.make<PointSetup>();
+  auto* p = new (arena.allocate(sizeof(PointSetup), alignof(PointSetup))) PointSetup;
   p->state = &st;
   p->kind = SetupKind::Point;
   p->x0 = std::int32_t(px); p->y0 = std::int32_t(py);
@@ -148,24 +144,24 @@ const PointSetup* setup_point(FrameArena& arena, const DrawState& st, const floa
   return p;
 }
 
+WindowVertex window_vertex(const DrawState& st, const float* clip) {
+  double x, y, z, inv_w;
+  window_of(st, clip, x, y, z, inv_w);
+  return {snap(x), snap(y), float(z), float(inv_w)};
+}
+
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const float* va,
                                     const float* vb, const float* vc, const float* provoking,
                                     std::uint64_t& stats_culled) {
-  const float* v[3] = {va, vb, vc};
-  double wx[3], wy[3], wz[3], iw[3];
-  std::int32_t X[3], Y[3];
-  for (int k = 0; k < 3; ++k) {
-    const double w = v[k][3];
-    iw[k] = 1.0 / w;
-    const double nx = double(v[k][0]) * iw[k], ny = double(v[k][1]) * iw[k], nz = double(v[k][2]) * iw[k];
-    wx[k] = (nx + 1.0) * 0.5 * double(st.vw) + double(st.vx);
-    wy[k] = (ny + 1.0) * 0.5 * double(st.vh) + double(st.vy);
-    const double n = st.depth_near, f = st.depth_far;
-    wz[k] = (nz * (f - n) + (n + f)) * 0.5;
-    X[k] = snap(wx[k]);
-    Y[k] = snap(wy[k]);
-  }
-  std::int64_t area2 = std::int64_t(X[1] - X[0]) * (Y[2] - Y[0]) - std::int64_t(X[2] - X[0]) * (Y[1] - Y[0]);
+  const WindowVertex wa = window_vertex(st, va), wb = window_vertex(st, vb), wc = window_vertex(st, vc);
+  return setup_triangle(arena, st, wa, wb, wc, va, vb, vc, provoking, stats_culled);
+}
+
+const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const WindowVertex& wa,
+                                    const WindowVertex& wb, const WindowVertex& wc, const float* va,
+                                    const float* vb, const float* vc, const float* provoking,
+                                    std::uint64_t& stats_culled) {
+  std::int64_t area2 = std::int64_t(wb.X - wa.X) * (wc.Y - wa.Y) - std::int64_t(wc.X - wa.X) * (wb.Y - wa.Y);
   if (area2 == 0) {
     ++stats_culled;
     return nullptr;
@@ -177,39 +173,36 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
     return nullptr;
   }
   // Rasterize counter-clockwise: swap vertices 1 and 2 of a clockwise triangle.
-  int order[3] = {0, 1, 2};
+  const WindowVertex* w[3] = {&wa, &wb, &wc};
+  const float* v[3] = {va, vb, vc};
   if (!ccw) {
-    std::swap(order[1], order[2]);
+    std::swap(w[1], w[2]);
+    std::swap(v[1], v[2]);
     area2 = -area2;
   }
-  std::int32_t x[3], y[3];
-  for (int k = 0; k < 3; ++k) {
-    x[k] = X[order[k]];
-    y[k] = Y[order[k]];
-  }
+  const std::int32_t x[3] = {w[0]->X, w[1]->X, w[2]->X};
+  const std::int32_t y[3] = {w[0]->Y, w[1]->Y, w[2]->Y};
 
-  // Pixel bounds: centres 256 * px + 128 inside [min, max].
+  // Pixel bounds: centres 256 px + 128 inside [min, max] (>> is a floor division by 256).
+  constexpr std::int32_t half = kSubpixels / 2;
   const std::int32_t minx = std::min({x[0], x[1], x[2]}), maxx = std::max({x[0], x[1], x[2]});
   const std::int32_t miny = std::min({y[0], y[1], y[2]}), maxy = std::max({y[0], y[1], y[2]});
   const Rect& r = st.raster_rect;
-  std::int32_t x0 = static_cast<std::int32_t>(floor_div(minx - kSubpixels / 2 + kSubpixels - 1, kSubpixels));
-  std::int32_t x1 = static_cast<std::int32_t>(floor_div(maxx - kSubpixels / 2, kSubpixels)) + 1;
-  std::int32_t y0 = static_cast<std::int32_t>(floor_div(miny - kSubpixels / 2 + kSubpixels - 1, kSubpixels));
-  std::int32_t y1 = static_cast<std::int32_t>(floor_div(maxy - kSubpixels / 2, kSubpixels)) + 1;
-  x0 = std::max(x0, r.x);
-  y0 = std::max(y0, r.y);
-  x1 = std::min(x1, r.x + r.width);
-  y1 = std::min(y1, r.y + r.height);
+  const std::int32_t x0 = std::max((minx - half + kSubpixels - 1) >> kSubpixelBits, r.x);
+  const std::int32_t y0 = std::max((miny - half + kSubpixels - 1) >> kSubpixelBits, r.y);
+  const std::int32_t x1 = std::min(((maxx - half) >> kSubpixelBits) + 1, r.x + r.width);
+  const std::int32_t y1 = std::min(((maxy - half) >> kSubpixelBits) + 1, r.y + r.height);
   if (x0 >= x1 || y0 >= y1) return nullptr;
 
-  auto* t = arena.make<TriangleSetup>();
+  auto* t = new (arena.allocate(sizeof(TriangleSetup), alignof(TriangleSetup))) TriangleSetup;
   t->state = &st;
   t->kind = SetupKind::Triangle;
   t->x0 = x0; t->y0 = y0; t->x1 = x1; t->y1 = y1;
   t->back_face = !front;
+  const double inv_area = 1.0 / double(area2);
   double lambda0[3], lambda_dx[3], lambda_dy[3];  // l_k at (x0, y0) and per pixel
   for (int k = 0; k < 3; ++k) {
-    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const int i = k == 2 ? 0 : k + 1, j = k == 0 ? 2 : k - 1;
     const std::int64_t dx = std::int64_t(x[j]) - x[i], dy = std::int64_t(y[j]) - y[i];
     // Fill rule (llvmpipe's, measured with OSMesa): a centre exactly on an edge belongs to the
     // triangle when the edge is a left edge (going down) or a bottom edge (going right), in
@@ -219,40 +212,31 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
     //      = 256 (dx py - dy px) + C',   C' = dx (128 - yi) - dy (128 - xi).
     // With C' = 256 q + r (0 <= r < 256): E > 0, or E == 0 on an owned edge, exactly when
     // (dx py - dy px) + q + (r > 0 || owns ? 1 : 0) > 0.
-    const std::int64_t cprime = dx * (kSubpixels / 2 - y[i]) - dy * (kSubpixels / 2 - x[i]);
-    const std::int64_t q = floor_div(cprime, kSubpixels);
-    const std::int64_t rem = cprime - q * kSubpixels;
+    const std::int64_t cprime = dx * (half - y[i]) - dy * (half - x[i]);
+    const std::int64_t q = cprime >> kSubpixelBits;
+    const std::int64_t rem = cprime & (kSubpixels - 1);
     t->c[k] = q + ((rem > 0 || owns) ? 1 : 0);
     t->a[k] = static_cast<std::int32_t>(-dy);
     t->b[k] = static_cast<std::int32_t>(dx);
     t->X[k] = x[k];
     t->Y[k] = y[k];
     t->owns_edge[k] = owns;
-    const double e0 = double(kSubpixels) * double(dx * y0 - dy * x0) + double(cprime);
-    lambda0[k] = e0 / double(area2);
-    lambda_dx[k] = double(kSubpixels) * double(-dy) / double(area2);
-    lambda_dy[k] = double(kSubpixels) * double(dx) / double(area2);
+    const std::int64_t e0 = std::int64_t(kSubpixels) * (dx * y0 - dy * x0) + cprime;
+    lambda0[k] = double(e0) * inv_area;
+    lambda_dx[k] = double(-dy * kSubpixels) * inv_area;
+    lambda_dy[k] = double(dx * kSubpixels) * inv_area;
   }
+  const double z[3] = {w[0]->z, w[1]->z, w[2]->z};
+  const double iw[3] = {w[0]->inv_w, w[1]->inv_w, w[2]->inv_w};
   auto plane = [&](const double* value) {
-    double c = 0, ddx = 0, ddy = 0;
-    for (int k = 0; k < 3; ++k) {
-      c += lambda0[k] * value[k];
-      ddx += lambda_dx[k] * value[k];
-      ddy += lambda_dy[k] * value[k];
-    }
-    return Plane{float(c), float(ddx), float(ddy)};
+    return Plane{float(lambda0[0] * value[0] + lambda0[1] * value[1] + lambda0[2] * value[2]),
+                 float(lambda_dx[0] * value[0] + lambda_dx[1] * value[1] + lambda_dx[2] * value[2]),
+                 float(lambda_dy[0] * value[0] + lambda_dy[1] * value[1] + lambda_dy[2] * value[2])};
   };
-  double z[3], w_inv[3], only1[3] = {0, 0, 0}, only2[3] = {0, 0, 0};
-  for (int k = 0; k < 3; ++k) {
-    z[k] = wz[order[k]];
-    w_inv[k] = iw[order[k]];
-  }
-  only1[1] = w_inv[1];
-  only2[2] = w_inv[2];
   t->z = plane(z);
-  t->inv_w = plane(w_inv);
-  t->bw1 = plane(only1);
-  t->bw2 = plane(only2);
+  t->inv_w = plane(iw);
+  t->bw1 = Plane{float(lambda0[1] * iw[1]), float(lambda_dx[1] * iw[1]), float(lambda_dy[1] * iw[1])};
+  t->bw2 = Plane{float(lambda0[2] * iw[2]), float(lambda_dx[2] * iw[2]), float(lambda_dy[2] * iw[2])};
 
   // Attributes of the face this triangle shows.
   int offsets[kMaxVaryings];
@@ -267,10 +251,10 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
   t->attribute_count = n;
   float* attr = n ? arena.allocate_array<float>(3 * static_cast<std::size_t>(n)) : nullptr;
   for (int i = 0; i < n; ++i) {
-    const float a0 = v[order[0]][4 + offsets[i]];
+    const float a0 = v[0][4 + offsets[i]];
     attr[3 * i + 0] = a0;
-    attr[3 * i + 1] = v[order[1]][4 + offsets[i]] - a0;
-    attr[3 * i + 2] = v[order[2]][4 + offsets[i]] - a0;
+    attr[3 * i + 1] = v[1][4 + offsets[i]] - a0;
+    attr[3 * i + 2] = v[2][4 + offsets[i]] - a0;
   }
   t->attributes = attr;
   return t;

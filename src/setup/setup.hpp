@@ -37,6 +37,14 @@ struct DrawState {
   SurfaceMaterial front_material, back_material;
   bool color_material_front = false, color_material_back = false;
   ColorMaterialMode color_material_mode = ColorMaterialMode::AmbientAndDiffuse;
+  // For the SIMD kernels: what raster_triangle does with this draw's triangles (`use_kernel`
+  // false: the scalar path, e.g. Phong under a partial colour mask), the flat lighting and
+  // the packed materials that deferred Phong shading reads.
+  bool use_kernel = true;
+  KernelRasterState raster{};
+  KernelLighting kernel_lighting{};
+  float front_packed[kMaterialFloats] = {};
+  float back_packed[kMaterialFloats] = {};
 };
 
 // A plane over pixel coordinates relative to the triangle's origin (x0, y0):
@@ -111,6 +119,20 @@ const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float*
 const PointSetup* setup_point(FrameArena& arena, const DrawState& st, const float* v);
 
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, const float* a,
+                                    const float* b, const float* c, const float* provoking,
+                                    std::uint64_t& stats_culled);
+
+// A vertex in window coordinates: x, y snapped to 24.8, depth, 1 / w_clip.
+struct WindowVertex {
+  std::int32_t X, Y;
+  float z;
+  float inv_w;
+};
+WindowVertex window_vertex(const DrawState& st, const float* clip_xyzw);
+
+// The same, from window vertices computed beforehand (once per vertex, not per triangle).
+const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, const WindowVertex& wa,
+                                    const WindowVertex& wb, const WindowVertex& wc, const float* a,
                                     const float* b, const float* c, const float* provoking,
                                     std::uint64_t& stats_culled);
 

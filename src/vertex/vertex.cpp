@@ -2,7 +2,9 @@
 // clamping) applied per vertex in eye coordinates.
 #include "vertex/vertex.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace shade::detail {
 
@@ -98,7 +100,120 @@ glm::vec3 transform_normal(const NormalTransform& nt, NormalMode mode, const glm
 
 }  // namespace
 
+namespace {
+
+// Vertices lit per block through the SIMD kernel: positions, normals and (when they vary)
+// materials gathered into SoA arrays, lit, and the colours scattered back.
+constexpr int kBlock = 256;
+
+struct Block {
+  alignas(64) float p[3][kBlock];
+  alignas(64) float n[3][kBlock];
+  alignas(64) float front[14][kBlock];
+  alignas(64) float back[14][kBlock];
+  alignas(64) float out[4][kBlock];
+};
+
+}  // namespace
+
 void process_vertices(const DrawCall& call, const LightingSetup& lighting,
+                      const VaryingLayout& layout, const NormalTransform& nt, std::size_t first,
+                      std::size_t count, float* out) {
+  const std::size_t stride = 4 + static_cast<std::size_t>(layout.count);
+  const bool cm = call.color_material.enabled;
+  const bool cm_front = cm && call.color_material.face != Face::Back;
+  const bool cm_back = cm && call.color_material.face != Face::Front;
+  const SurfaceMaterial draw_front = surface_of(call.front_material);
+  const SurfaceMaterial draw_back = surface_of(call.back_material);
+  const bool vertex_lighting = call.lighting && layout.eye < 0;
+  if (!vertex_lighting) {
+    process_vertices_scalar(call, lighting, layout, nt, first, count, out);
+    return;
+  }
+  // Which materials vary per vertex.
+  const bool vary_front = !call.front_materials.empty() || cm_front;
+  const bool vary_back = !call.back_materials.empty() || cm_back;
+  float uniform_front[kMaterialFloats], uniform_back[kMaterialFloats];
+  pack_material(draw_front, uniform_front);
+  pack_material(draw_back, uniform_back);
+  KernelLight kl[64];
+  std::vector<KernelLight> many;
+  KernelLight* klp = kl;
+  if (lighting.lights.size() > 64) {
+    many.resize(lighting.lights.size());
+    klp = many.data();
+  }
+  const KernelLighting kernel_setup = kernel_lighting(lighting, klp);
+  const Kernels& kern = kernels();
+  Block b;
+  for (std::size_t done = 0; done < count; done += kBlock) {
+    const int m = int(std::min<std::size_t>(kBlock, count - done));
+    for (int k = 0; k < m; ++k) {
+      const std::size_t i = first + done + std::size_t(k);
+      float* o = out + (done + std::size_t(k)) * stride;
+      const glm::vec4 position = call.positions.empty() ? glm::vec4(call.positions3[i], 1.0f) : call.positions[i];
+      const glm::vec4 eye = call.eye_from_object * position;
+      const glm::vec4 clip = call.clip_from_eye * eye;
+      o[0] = clip.x; o[1] = clip.y; o[2] = clip.z; o[3] = clip.w;
+      const glm::vec3 p = eye.w != 0.0f ? glm::vec3(eye) / eye.w : glm::vec3(eye);
+      const glm::vec3 n = transform_normal(nt, call.normal_mode, call.normals.empty() ? call.normal : call.normals[i]);
+      for (int c = 0; c < 3; ++c) {
+        b.p[c][k] = p[c];
+        b.n[c][k] = n[c];
+      }
+      if (vary_front || vary_back) {
+        const glm::vec4 color = call.colors.empty() ? call.color : call.colors[i];
+        float packed[kMaterialFloats];
+        if (vary_front) {
+          SurfaceMaterial f = call.front_materials.empty() ? draw_front : surface_of(call.front_materials[i]);
+          if (cm_front) apply_color_material(f, call.color_material.mode, color);
+          pack_material(f, packed);
+          for (int c = 0; c < kMaterialFloats; ++c) b.front[c][k] = packed[c];
+        }
+        if (vary_back && layout.back_color >= 0) {
+          SurfaceMaterial bk = call.back_materials.empty() ? draw_back : surface_of(call.back_materials[i]);
+          if (cm_back) apply_color_material(bk, call.color_material.mode, color);
+          pack_material(bk, packed);
+          for (int c = 0; c < kMaterialFloats; ++c) b.back[c][k] = packed[c];
+        }
+      }
+    }
+    for (int k = m; k < padded(m); ++k)
+      for (int c = 0; c < 3; ++c) b.p[c][k] = b.n[c][k] = 0.0f;  // padding lanes: harmless values
+    auto light_face = [&](bool back_face) {
+      KernelSurface surf;
+      for (int c = 0; c < 3; ++c) {
+        surf.position[c] = b.p[c];
+        surf.normal[c] = b.n[c];
+      }
+      const bool vary = back_face ? vary_back : vary_front;
+      for (int c = 0; c < kMaterialFloats; ++c)
+        surf.material[c] = vary ? (back_face ? b.back[c] : b.front[c]) : (back_face ? &uniform_back[c] : &uniform_front[c]);
+      surf.material_stride = vary ? 1 : 0;
+      surf.normal_sign = back_face ? -1.0f : 1.0f;
+      surf.normalize_normals = 0;
+      const KernelOutput o{{b.out[0], b.out[1], b.out[2], b.out[3]}};
+      kern.light_points(kernel_setup, surf, m, o);
+      const int slot = back_face ? layout.back_color : layout.front_color;
+      for (int k = 0; k < m; ++k) {
+        float* v = out + (done + std::size_t(k)) * stride + 4 + slot;
+        v[0] = b.out[0][k]; v[1] = b.out[1][k]; v[2] = b.out[2][k]; v[3] = b.out[3][k];
+      }
+    };
+    if (vary_front || vary_back) {
+      // Padding lanes of varying materials: copy lane 0 so they stay finite.
+      for (int k = m; k < padded(m); ++k)
+        for (int c = 0; c < kMaterialFloats; ++c) {
+          if (vary_front) b.front[c][k] = b.front[c][0];
+          if (vary_back && layout.back_color >= 0) b.back[c][k] = b.back[c][0];
+        }
+    }
+    light_face(false);
+    if (layout.back_color >= 0) light_face(true);
+  }
+}
+
+void process_vertices_scalar(const DrawCall& call, const LightingSetup& lighting,
                       const VaryingLayout& layout, const NormalTransform& nt, std::size_t first,
                       std::size_t count, float* out) {
   const std::size_t stride = 4 + static_cast<std::size_t>(layout.count);

@@ -1,0 +1,6 @@
+# Benchmarks (outside ctest's timing; CI runs them once, briefly, so they keep building).
+find_package(benchmark REQUIRED)
+add_executable(shade_bench_stages bench_stages.cpp)
+target_include_directories(shade_bench_stages PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shade_bench_stages PRIVATE shade benchmark::benchmark benchmark::benchmark_main shade_warnings)
+set_target_properties(shade_bench_stages PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

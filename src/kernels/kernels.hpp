@@ -1,0 +1,101 @@
+// The SIMD kernels' interface: plain data in structure-of-arrays form and a table of function
+// pointers per instruction set, chosen once at start-up (kernels()). The scalar reference of
+// every kernel stays in its stage folder (lighting/lighting.cpp for light_points) and the tests
+// hold each kernel table to it.
+#pragma once
+
+#include <cstdint>
+
+namespace shade::detail {
+
+// One light of lighting/lighting.hpp's EyeLight, flattened.
+struct KernelLight {
+  float position[3];
+  float ambient[3], diffuse[3], specular[3];
+  float spot_direction[3];
+  float spot_cos_cutoff, spot_exponent;
+  float k0, k1, k2;
+  float directional_spot;
+  float halfway[3];
+  std::int32_t positional, spot, attenuated;
+};
+
+struct KernelLighting {
+  const KernelLight* lights;
+  int count;
+  float global_ambient[3];
+  std::int32_t local_viewer;
+  std::int32_t separate_specular;
+};
+
+// `count` points to light. Arrays hold count entries rounded up to a multiple of 16 (the
+// widest kernel reads whole vectors; padding lanes are computed and not used).
+struct KernelSurface {
+  const float* position[3];  // eye space
+  const float* normal[3];
+  // The 14 channels of vertex.hpp's pack_material (ambient rgb, diffuse rgb, alpha, specular
+  // rgb, emission rgb, shininess): one value each (material_stride 0) or one per point (1).
+  const float* material[14];
+  int material_stride;
+  float normal_sign;      // -1 lights the back face with -n
+  int normalize_normals;  // renormalize first (Phong)
+};
+
+struct KernelOutput {
+  float* rgba[4];  // the colour light_surface() gives, per point
+};
+
+using LightPointsFn = void (*)(const KernelLighting&, const KernelSurface&, int count, const KernelOutput&);
+
+struct TriangleSetup;  // setup/setup.hpp; kernels read its data members only
+
+// What the triangle kernel does with a covered pixel that passes the depth test.
+enum KernelRasterMode : std::int32_t {
+  kRasterFlat = 0,       // write the flat colour
+  kRasterGouraud = 1,    // write the perspective-correct interpolated colour
+  kRasterDeferred = 2,   // record the triangle as the pixel's winner; lit later, once (Phong)
+  kRasterDepthOnly = 3,  // colour mask all false: depth only
+};
+
+struct KernelRasterState {
+  std::int32_t mode;
+  std::int32_t depth_test, depth_write;
+  std::int32_t depth_func;  // shade::CompareFunc
+  std::uint32_t color_mask;  // bytes of an RGBA8 pixel that may change
+  float depth_min, depth_max;
+};
+
+struct KernelTarget {
+  std::uint8_t* color;          // RGBA8 row at window y = 0
+  std::ptrdiff_t color_stride;  // bytes from row y to row y + 1
+  float* depth;                 // row-major, `width` floats a row
+  std::int32_t width;
+};
+
+// One tile; `winners` holds 64 x 64 int32 (row-major, tile-relative): 0 for none, else the
+// winner_id of the deferred triangle that last wrote the pixel. Writing kernels clear it.
+struct KernelTile {
+  std::int32_t x, y, width, height;
+  std::int32_t* winners;
+};
+
+using RasterTriangleFn = void (*)(const TriangleSetup& t, const KernelRasterState& state, const KernelTile& tile,
+                                  const KernelTarget& target, std::int32_t winner_id);
+
+struct Kernels {
+  const char* isa;
+  int lanes;
+  LightPointsFn light_points;
+  RasterTriangleFn raster_triangle;
+};
+
+// The table for this CPU: AVX-512, AVX2 or the baseline build, or the one SHADE_ISA names
+// (baseline|avx2|avx512) when this CPU runs it.
+const Kernels& kernels();
+// A given table, or nullptr when it is not built or this CPU cannot run it.
+const Kernels* kernels_for(const char* isa);
+
+constexpr int kKernelPadding = 16;
+inline int padded(int count) { return (count + kKernelPadding - 1) / kKernelPadding * kKernelPadding; }
+
+}  // namespace shade::detail

@@ -1,0 +1,107 @@
+// light_points: the lighting equation of spec/lighting.md section 5 for many points at once,
+// one point per lane (SoA in, SoA out). Compiled once per instruction set (SHADE_ISA); the
+// scalar reference is lighting/lighting.cpp's light_surface, which the tests compare it with.
+#include "kernels/kernels.hpp"
+#include "kernels/simd.hpp"
+
+namespace shade::detail::SHADE_ISA {
+
+namespace {
+inline vf dot3(vf ax, vf ay, vf az, vf bx, vf by, vf bz) { return ax * bx + ay * by + az * bz; }
+}  // namespace
+
+void light_points(const KernelLighting& L, const KernelSurface& S, int count, const KernelOutput& O) {
+  const int stride = S.material_stride;
+  for (int j = 0; j < count; j += kLanes) {
+    const vf px = load(S.position[0] + j), py = load(S.position[1] + j), pz = load(S.position[2] + j);
+    vf nx = load(S.normal[0] + j), ny = load(S.normal[1] + j), nz = load(S.normal[2] + j);
+    if (S.normalize_normals) {
+      const vf len2 = dot3(nx, ny, nz, nx, ny, nz);
+      const vf inv = 1.0f / sqrt(select(len2 > 0.0f, len2, splat(1.0f)));
+      nx *= inv;
+      ny *= inv;
+      nz *= inv;
+    }
+    nx *= S.normal_sign;
+    ny *= S.normal_sign;
+    nz *= S.normal_sign;
+    vf m[14];
+    for (int c = 0; c < 14; ++c) m[c] = stride ? load(S.material[c] + j) : splat(*S.material[c]);
+    const vf shininess = m[13];
+    vf pr = m[10] + m[0] * L.global_ambient[0];
+    vf pg = m[11] + m[1] * L.global_ambient[1];
+    vf pb = m[12] + m[2] * L.global_ambient[2];
+    vf sr = splat(0.0f), sg = splat(0.0f), sb = splat(0.0f);
+    vf ex = splat(0.0f), ey = splat(0.0f), ez = splat(1.0f);
+    if (L.local_viewer) {
+      const vf len2 = dot3(px, py, pz, px, py, pz);
+      const vf inv = select(len2 > 0.0f, 1.0f / sqrt(select(len2 > 0.0f, len2, splat(1.0f))), splat(0.0f));
+      ex = -px * inv;
+      ey = -py * inv;
+      ez = -pz * inv;
+    }
+    for (int i = 0; i < L.count; ++i) {
+      const KernelLight& l = L.lights[i];
+      vf lx, ly, lz, factor;
+      if (l.positional) {
+        const vf dx = l.position[0] - px, dy = l.position[1] - py, dz = l.position[2] - pz;
+        const vf d2 = dot3(dx, dy, dz, dx, dy, dz);
+        const vf d = sqrt(d2);
+        const vf inv = select(d > 0.0f, 1.0f / select(d > 0.0f, d, splat(1.0f)), splat(0.0f));
+        lx = dx * inv;
+        ly = dy * inv;
+        lz = dz * inv;
+        factor = splat(1.0f);
+        if (l.attenuated) factor = 1.0f / max(l.k0 + l.k1 * d + l.k2 * d2, splat(1e-30f));
+        if (l.spot) {
+          const vf t = -(lx * l.spot_direction[0] + ly * l.spot_direction[1] + lz * l.spot_direction[2]);
+          factor *= select(t >= l.spot_cos_cutoff, pow(max(t, splat(0.0f)), splat(l.spot_exponent)), splat(0.0f));
+        }
+      } else {
+        if (l.directional_spot == 0.0f) continue;  // outside a directional spot's cone everywhere
+        lx = splat(l.position[0]);
+        ly = splat(l.position[1]);
+        lz = splat(l.position[2]);
+        factor = splat(l.directional_spot);
+      }
+      const vf ndl = dot3(nx, ny, nz, lx, ly, lz);
+      const vi lit = ndl > 0.0f;
+      const vf diffuse = select(lit, ndl, splat(0.0f));
+      vf hx, hy, hz;
+      if (!l.positional && !L.local_viewer) {
+        hx = splat(l.halfway[0]);
+        hy = splat(l.halfway[1]);
+        hz = splat(l.halfway[2]);
+      } else {
+        hx = lx + ex;
+        hy = ly + ey;
+        hz = lz + ez;
+        const vf len2 = dot3(hx, hy, hz, hx, hy, hz);
+        const vf inv = select(len2 > 0.0f, 1.0f / sqrt(select(len2 > 0.0f, len2, splat(1.0f))), splat(0.0f));
+        hx *= inv;
+        hy *= inv;
+        hz *= inv;
+      }
+      const vf ndh = max(dot3(nx, ny, nz, hx, hy, hz), splat(0.0f));
+      const vf spec = select(lit, pow(ndh, shininess), splat(0.0f)) * factor;
+      pr += factor * (m[0] * l.ambient[0] + diffuse * (m[3] * l.diffuse[0]));
+      pg += factor * (m[1] * l.ambient[1] + diffuse * (m[4] * l.diffuse[1]));
+      pb += factor * (m[2] * l.ambient[2] + diffuse * (m[5] * l.diffuse[2]));
+      sr += spec * (m[7] * l.specular[0]);
+      sg += spec * (m[8] * l.specular[1]);
+      sb += spec * (m[9] * l.specular[2]);
+    }
+    if (L.separate_specular) {
+      store(O.rgba[0] + j, clamp01(pr) + clamp01(sr));
+      store(O.rgba[1] + j, clamp01(pg) + clamp01(sg));
+      store(O.rgba[2] + j, clamp01(pb) + clamp01(sb));
+    } else {
+      store(O.rgba[0] + j, clamp01(pr + sr));
+      store(O.rgba[1] + j, clamp01(pg + sg));
+      store(O.rgba[2] + j, clamp01(pb + sb));
+    }
+    store(O.rgba[3] + j, clamp01(m[6]));
+  }
+}
+
+}  // namespace shade::detail::SHADE_ISA

@@ -1,0 +1,23 @@
+// The kernel table of one instruction set (this file is compiled once per SHADE_ISA).
+#include "kernels/kernels.hpp"
+
+#define SHADE_CAT2(a, b) a##b
+#define SHADE_CAT(a, b) SHADE_CAT2(a, b)
+
+namespace shade::detail {
+namespace SHADE_ISA {
+void light_points(const KernelLighting&, const KernelSurface&, int, const KernelOutput&);
+void raster_triangle(const TriangleSetup&, const KernelRasterState&, const KernelTile&, const KernelTarget&, std::int32_t);
+#if defined(__AVX512F__)
+constexpr int kTableLanes = 16;
+#elif defined(__AVX__)
+constexpr int kTableLanes = 8;
+#else
+constexpr int kTableLanes = 4;
+#endif
+}  // namespace SHADE_ISA
+
+extern const Kernels SHADE_CAT(kernels_, SHADE_ISA);
+const Kernels SHADE_CAT(kernels_, SHADE_ISA) = {SHADE_ISA_NAME, SHADE_ISA::kTableLanes, &SHADE_ISA::light_points,
+                                                 &SHADE_ISA::raster_triangle};
+}  // namespace shade::detail

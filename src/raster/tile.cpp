@@ -1,0 +1,141 @@
+// One tile of the tiled back end (see tile.hpp).
+#include "raster/tile.hpp"
+
+#include "fragment/fragment.hpp"
+#include "kernels/kernels.hpp"
+#include "raster/raster.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace shade::detail {
+namespace {
+
+class DeferredPhong {
+public:
+  DeferredPhong(const std::vector<const SetupHeader*>& bin, const Rect& tile, const FramebufferView& fb,
+                TileScratch& s)
+      : bin_(bin), tile_(tile), fb_(fb), s_(s), kernels_(kernels()) {}
+
+  // Lights every pixel whose winner is a deferred triangle, and forgets the winners.
+  void resolve() {
+    for (int y = 0; y < tile_.height; ++y) {
+      std::int32_t* row = s_.winners + y * kTileSize;
+      for (int x = 0; x < tile_.width; ++x) {
+        if (row[x] == 0) continue;
+        const auto& t = static_cast<const TriangleSetup&>(*bin_[std::size_t(row[x] - 1)]);
+        row[x] = 0;
+        add(t, tile_.x + x, tile_.y + y);
+      }
+    }
+    flush();
+  }
+
+private:
+  void add(const TriangleSetup& t, int x, int y) {
+    const DrawState& st = *t.state;
+    const bool back = t.back_face && st.lighting.two_sided;
+    if (state_ != &st || back != back_ || n_ == TileScratch::kBatch) {
+      flush();
+      state_ = &st;
+      back_ = back;
+      per_pixel_material_ = st.layout.front_material >= 0 ||
+                            (st.layout.color >= 0 && (back ? st.color_material_back : st.color_material_front));
+    }
+    const float fx = float(x - t.x0), fy = float(y - t.y0);
+    float b1, b2;
+    perspective_weights(t, fx, fy, b1, b2);
+    float v[kMaxVaryings];
+    for (int i = 0; i < t.attribute_count; ++i) v[i] = interpolate(t.attributes, i, b1, b2);
+    const int n = n_++;
+    for (int c = 0; c < 3; ++c) {
+      s_.position[c][n] = v[c];
+      s_.normal[c][n] = v[3 + c];
+    }
+    if (per_pixel_material_) {
+      float packed[kMaterialFloats];
+      if (st.layout.front_material >= 0) {
+        std::memcpy(packed, v + 6, sizeof packed);
+      } else {
+        SurfaceMaterial m = back ? st.back_material : st.front_material;
+        apply_color_material(m, st.color_material_mode, glm::vec4(v[6], v[7], v[8], v[9]));
+        pack_material(m, packed);
+      }
+      for (int c = 0; c < kMaterialFloats; ++c) s_.material[c][n] = packed[c];
+    }
+    s_.pixel_x[n] = x;
+    s_.pixel_y[n] = y;
+  }
+
+  void flush() {
+    if (n_ == 0) return;
+    const DrawState& st = *state_;
+    const int n = n_;
+    for (int k = n; k < padded(n); ++k) {
+      for (int c = 0; c < 3; ++c) s_.position[c][k] = s_.normal[c][k] = 0.0f;
+      if (per_pixel_material_)
+        for (int c = 0; c < kMaterialFloats; ++c) s_.material[c][k] = s_.material[c][0];
+    }
+    KernelSurface surf;
+    for (int c = 0; c < 3; ++c) {
+      surf.position[c] = s_.position[c];
+      surf.normal[c] = s_.normal[c];
+    }
+    const float* uniform = back_ ? st.back_packed : st.front_packed;
+    for (int c = 0; c < kMaterialFloats; ++c) surf.material[c] = per_pixel_material_ ? s_.material[c] : uniform + c;
+    surf.material_stride = per_pixel_material_ ? 1 : 0;
+    surf.normal_sign = back_ ? -1.0f : 1.0f;
+    surf.normalize_normals = 1;
+    const KernelOutput out{{s_.out[0], s_.out[1], s_.out[2], s_.out[3]}};
+    kernels_.light_points(st.kernel_lighting, surf, n, out);
+    for (int k = 0; k < n; ++k) {
+      const glm::vec4 c(s_.out[0][k], s_.out[1][k], s_.out[2][k], s_.out[3][k]);
+      store_color(fb_.color_row(s_.pixel_y[k]) + 4 * s_.pixel_x[k], c, st.color_write_mask);
+    }
+    n_ = 0;
+  }
+
+  const std::vector<const SetupHeader*>& bin_;
+  const Rect& tile_;
+  const FramebufferView& fb_;
+  TileScratch& s_;
+  const Kernels& kernels_;
+  const DrawState* state_ = nullptr;
+  bool back_ = false;
+  bool per_pixel_material_ = false;
+  int n_ = 0;
+};
+
+}  // namespace
+
+void rasterize_tile(const std::vector<const SetupHeader*>& bin, const Rect& tile, const FramebufferView& fb,
+                    TileScratch& s) {
+  const Kernels& k = kernels();
+  const KernelTile ktile{tile.x, tile.y, tile.width, tile.height, s.winners};
+  const KernelTarget target{fb.color, fb.color_stride, fb.depth, fb.width};
+  DeferredPhong deferred(bin, tile, fb, s);
+  bool pending = false;
+  bool winners_clean = false;
+  for (std::size_t i = 0; i < bin.size(); ++i) {
+    const SetupHeader& p = *bin[i];
+    const DrawState& st = *p.state;
+    if (p.kind == SetupKind::Triangle && st.use_kernel) {
+      if (!winners_clean) {
+        std::memset(s.winners, 0, sizeof s.winners);
+        winners_clean = true;
+      }
+      k.raster_triangle(static_cast<const TriangleSetup&>(p), st.raster, ktile, target, std::int32_t(i + 1));
+      pending |= st.raster.mode == kRasterDeferred;
+      continue;
+    }
+    // The scalar path writes colours the winners do not know of: light what is pending first.
+    if (pending) {
+      deferred.resolve();
+      pending = false;
+    }
+    raster_primitive_tile(p, tile, fb);
+  }
+  if (pending) deferred.resolve();
+}
+
+}  // namespace shade::detail

@@ -1,0 +1,30 @@
+// The tiled back end's work for one tile: every primitive of the tile's bin in order, through
+// the SIMD triangle kernel where it applies (the scalar tiled path otherwise), with Phong
+// shading deferred: visibility first, then each visible pixel lit once, batched through the
+// SIMD lighting kernel (cost pixels x lights, not fragments x lights).
+#pragma once
+
+#include "bin/bin.hpp"
+#include "framebuffer/framebuffer_view.hpp"
+#include "vertex/vertex.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace shade::detail {
+
+// Per worker thread; large, so allocate it once.
+struct TileScratch {
+  static constexpr int kBatch = 256;
+  alignas(64) std::int32_t winners[kTileSize * kTileSize];
+  alignas(64) float position[3][kBatch];
+  alignas(64) float normal[3][kBatch];
+  alignas(64) float material[kMaterialFloats][kBatch];
+  alignas(64) float out[4][kBatch];
+  std::int32_t pixel_x[kBatch], pixel_y[kBatch];
+};
+
+void rasterize_tile(const std::vector<const SetupHeader*>& bin, const Rect& tile, const FramebufferView& fb,
+                    TileScratch& scratch);
+
+}  // namespace shade::detail
