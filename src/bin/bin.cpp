@@ -28,7 +28,7 @@ Rect TileBins::tile_rect(int index) const {
 }
 
 void TileBins::append(int tile, const TileBins& other) {
-  const auto& src = other.bins_[std::size_t(tile)];
+  const std::vector<BinEntry>& src = other.bins_[std::size_t(tile)];
   if (src.empty()) return;
   auto& dst = bins_[std::size_t(tile)];
   dst.insert(dst.end(), src.begin(), src.end());
@@ -45,7 +45,17 @@ void TileBins::add(const SetupHeader* t) {
     for (int tx = tx0; tx <= tx1; ++tx) {
       const int index = ty * cols_ + tx;
       if (test && !may_cover(*static_cast<const TriangleSetup*>(t), tile_rect(index))) continue;
-      bins_[std::size_t(index)].push_back(t);
+      bins_[std::size_t(index)].push_back(BinEntry{t, BinEntry::kPrebuilt});
+      ++entries_;
+    }
+}
+
+void TileBins::add(const DrawState* st, std::uint32_t triangle, const TriangleBounds& b) {
+  const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
+  const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      bins_[std::size_t(ty * cols_ + tx)].push_back(BinEntry{st, triangle});
       ++entries_;
     }
 }

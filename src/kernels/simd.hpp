@@ -84,16 +84,21 @@ inline vf floor(vf a) {
   vf t = to_float(to_int_trunc(a));
   return select(t > a, t - 1.0f, t);  // |a| < 2^31 expected
 }
-inline bool any(vi m) {
-  for (int i = 0; i < kLanes; ++i)
-    if (m[i]) return true;
-  return false;
-}
+// One bit per lane of a mask.
 inline unsigned bits(vi m) {
+#if defined(__AVX512F__)
+  return _mm512_movepi32_mask(reinterpret_cast<__m512i>(m));
+#elif defined(__AVX__)
+  return unsigned(_mm256_movemask_ps(reinterpret_cast<__m256>(m)));
+#elif defined(__SSE2__)
+  return unsigned(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
+#else
   unsigned b = 0;
   for (int i = 0; i < kLanes; ++i) b |= (m[i] ? 1u : 0u) << i;
   return b;
+#endif
 }
+inline bool any(vi m) { return bits(m) != 0; }
 
 // log2 for x > 0 (finite): exponent plus a polynomial in the mantissa, |error| < 1e-6.
 inline vf log2(vf x) {

@@ -28,8 +28,11 @@ namespace {
 // Flush when the frame's setups and vertices pass this size, to bound memory.
 constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
 constexpr std::size_t kVertexChunk = 4096;
-// Draws with fewer triangles are set up on the calling thread.
+// Draws with fewer triangles are binned on the calling thread.
 constexpr std::size_t kParallelSetupTriangles = 4096;
+// Unclipped triangles touching at most this many tiles are set up in each tile they touch
+// (cheap, small, no setup in memory); larger ones once, at draw time.
+constexpr int kDeferredSetupTiles = 4;
 
 std::size_t vertices_per(Primitive p) {
   return p == Primitive::Triangles ? 3 : p == Primitive::Lines ? 2 : 1;
@@ -309,11 +312,31 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
     }
     return Status::success();
   }
-  // Triangles [first, last) into `sink`, with their own arena, clip scratch and counters.
-  auto setup_range = [&](std::size_t first, std::size_t last, FrameArena& a, RenderStats& counts, auto&& sink) {
+  // The tiled back end sets small unclipped triangles up in their tiles: keep what they read.
+  const bool tiled = backend != Backend::Reference;
+  if (tiled) {
+    st.vertices = verts;
+    st.vertex_stride = stride;
+    st.windows = windows;
+    if (!c.indices.empty()) {
+      std::uint32_t* idx = arena.allocate_array<std::uint32_t>(c.indices.size());
+      std::memcpy(idx, c.indices.data(), c.indices.size() * sizeof(std::uint32_t));
+      st.indices = idx;
+    }
+  }
+  // Triangles [first, last) into `out` (tiled) or the reference order, with their own arena,
+  // clip scratch and counters.
+  auto setup_range = [&](std::size_t first, std::size_t last, FrameArena& a, RenderStats& counts, TileBins* out) {
     float local_scratch[3 * kMaxClipVertices * (4 + kMaxVaryings)];
     float* cpoly = local_scratch;
     float* cscratch = local_scratch + kMaxClipVertices * stride;
+    auto emit_setup = [&](const SetupHeader* t) {
+      ++counts.triangles_drawn;
+      if (out)
+        out->add(t);
+      else
+        in_order.push_back(t);
+    };
     for (std::size_t t = first; t < last; ++t) {
       const std::size_t p = 3 * t;
       const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
@@ -327,9 +350,19 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       const float* v1 = vertex(i1);
       const float* v2 = vertex(i2);
       if ((o0 | o1 | o2) == 0) {
+        if (out) {
+          TriangleBounds b;
+          if (!triangle_bounds(st, windows[i0], windows[i1], windows[i2], b, counts.triangles_culled)) continue;
+          const int tiles = ((b.x1 - 1) / kTileSize - b.x0 / kTileSize + 1) * ((b.y1 - 1) / kTileSize - b.y0 / kTileSize + 1);
+          if (tiles <= kDeferredSetupTiles) {
+            ++counts.triangles_drawn;
+            out->add(&st, std::uint32_t(t), b);
+            continue;
+          }
+        }
         if (const TriangleSetup* tri = setup_triangle(a, st, windows[i0], windows[i1], windows[i2], v0, v1, v2, v2,
                                                       counts.triangles_culled))
-          sink(tri);
+          emit_setup(tri);
         continue;
       }
       ++counts.triangles_clipped;
@@ -337,26 +370,21 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       for (int k = 1; k + 1 < m; ++k) {
         if (const TriangleSetup* tri = setup_triangle(a, st, cpoly, cpoly + k * stride, cpoly + (k + 1) * stride, v2,
                                                       counts.triangles_culled))
-          sink(tri);
+          emit_setup(tri);
       }
     }
   };
   const std::size_t triangles = count / 3;
   const int tasks = pool.size();
-  if (backend == Backend::Reference || tasks == 1 || triangles < kParallelSetupTriangles) {
-    setup_range(0, triangles, arena, stats, [&](const SetupHeader* t) { emit(t); });
+  if (!tiled || tasks == 1 || triangles < kParallelSetupTriangles) {
+    setup_range(0, triangles, arena, stats, tiled ? &bins : nullptr);
     return Status::success();
   }
   std::vector<RenderStats> task_stats(static_cast<std::size_t>(tasks));
   pool.parallel_for(tasks, [&](int task, int worker) {
     const std::size_t first = triangles * std::size_t(task) / std::size_t(tasks);
     const std::size_t last = triangles * std::size_t(task + 1) / std::size_t(tasks);
-    TileBins& local = task_bins[std::size_t(task)];
-    RenderStats& counts = task_stats[std::size_t(task)];
-    setup_range(first, last, arena_of(worker), counts, [&](const SetupHeader* t) {
-      ++counts.triangles_drawn;
-      local.add(t);
-    });
+    setup_range(first, last, arena_of(worker), task_stats[std::size_t(task)], &task_bins[std::size_t(task)]);
   });
   pool.parallel_for(bins.tile_count(), [&](int tile, int) {
     for (TileBins& local : task_bins) bins.append(tile, local);

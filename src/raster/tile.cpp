@@ -13,9 +13,8 @@ namespace {
 
 class DeferredPhong {
 public:
-  DeferredPhong(const std::vector<const SetupHeader*>& bin, const Rect& tile, const FramebufferView& fb,
-                TileScratch& s)
-      : bin_(bin), tile_(tile), fb_(fb), s_(s), kernels_(kernels()) {}
+  DeferredPhong(const Rect& tile, const FramebufferView& fb, TileScratch& s)
+      : tile_(tile), fb_(fb), s_(s), kernels_(kernels()) {}
 
   // Lights every pixel whose winner is a deferred triangle, and forgets the winners.
   void resolve() {
@@ -23,7 +22,7 @@ public:
       std::int32_t* row = s_.winners + y * kTileSize;
       for (int x = 0; x < tile_.width; ++x) {
         if (row[x] == 0) continue;
-        const auto& t = static_cast<const TriangleSetup&>(*bin_[std::size_t(row[x] - 1)]);
+        const TriangleSetup& t = *s_.setups[std::size_t(row[x] - 1)];
         row[x] = 0;
         add(t, tile_.x + x, tile_.y + y);
       }
@@ -95,7 +94,6 @@ private:
     n_ = 0;
   }
 
-  const std::vector<const SetupHeader*>& bin_;
   const Rect& tile_;
   const FramebufferView& fb_;
   TileScratch& s_;
@@ -108,23 +106,41 @@ private:
 
 }  // namespace
 
-void rasterize_tile(const std::vector<const SetupHeader*>& bin, const Rect& tile, const FramebufferView& fb,
-                    TileScratch& s) {
+void rasterize_tile(const std::vector<BinEntry>& bin, const Rect& tile, const FramebufferView& fb, TileScratch& s) {
   const Kernels& k = kernels();
   const KernelTile ktile{tile.x, tile.y, tile.width, tile.height, s.winners};
   const KernelTarget target{fb.color, fb.color_stride, fb.depth, fb.width};
-  DeferredPhong deferred(bin, tile, fb, s);
+  DeferredPhong deferred(tile, fb, s);
+  s.arena.reset();
+  s.setups.resize(bin.size());
+  std::uint64_t culled = 0;  // binning counted these triangles already
   bool pending = false;
   bool winners_clean = false;
   for (std::size_t i = 0; i < bin.size(); ++i) {
-    const SetupHeader& p = *bin[i];
-    const DrawState& st = *p.state;
-    if (p.kind == SetupKind::Triangle && st.use_kernel) {
+    const BinEntry& e = bin[i];
+    const SetupHeader* p;
+    if (e.prebuilt()) {
+      p = &e.setup();
+    } else {
+      const DrawState& st = e.state();
+      const std::uint32_t* idx = st.indices ? st.indices + 3 * std::size_t(e.triangle) : nullptr;
+      std::uint32_t v[3];
+      for (int j = 0; j < 3; ++j) v[j] = idx ? idx[j] : 3 * e.triangle + std::uint32_t(j);
+      const float* rec[3];
+      for (int j = 0; j < 3; ++j) rec[j] = st.vertices + std::size_t(v[j]) * std::size_t(st.vertex_stride);
+      p = setup_triangle(s.arena, st, st.windows[v[0]], st.windows[v[1]], st.windows[v[2]], rec[0], rec[1], rec[2],
+                         rec[2], culled);
+      if (!p) continue;
+    }
+    const DrawState& st = *p->state;
+    if (p->kind == SetupKind::Triangle && st.use_kernel) {
       if (!winners_clean) {
         std::memset(s.winners, 0, sizeof s.winners);
         winners_clean = true;
       }
-      k.raster_triangle(static_cast<const TriangleSetup&>(p), st.raster, ktile, target, std::int32_t(i + 1));
+      const auto& t = static_cast<const TriangleSetup&>(*p);
+      s.setups[i] = &t;
+      k.raster_triangle(t, st.raster, ktile, target, std::int32_t(i + 1));
       pending |= st.raster.mode == kRasterDeferred;
       continue;
     }
@@ -133,7 +149,7 @@ void rasterize_tile(const std::vector<const SetupHeader*>& bin, const Rect& tile
       deferred.resolve();
       pending = false;
     }
-    raster_primitive_tile(p, tile, fb);
+    raster_primitive_tile(*p, tile, fb);
   }
   if (pending) deferred.resolve();
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "bin/bin.hpp"
+#include "core/arena.hpp"
 #include "framebuffer/framebuffer_view.hpp"
 #include "vertex/vertex.hpp"
 
@@ -22,9 +23,11 @@ struct TileScratch {
   alignas(64) float material[kMaterialFloats][kBatch];
   alignas(64) float out[4][kBatch];
   std::int32_t pixel_x[kBatch], pixel_y[kBatch];
+  FrameArena arena{std::size_t{256} << 10};     // setups made in this tile
+  std::vector<const TriangleSetup*> setups;      // the setup of each bin entry (deferred Phong)
 };
 
-void rasterize_tile(const std::vector<const SetupHeader*>& bin, const Rect& tile, const FramebufferView& fb,
+void rasterize_tile(const std::vector<BinEntry>& bin, const Rect& tile, const FramebufferView& fb,
                     TileScratch& scratch);
 
 }  // namespace shade::detail

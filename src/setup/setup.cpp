@@ -157,42 +157,54 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
   return setup_triangle(arena, st, wa, wb, wc, va, vb, vc, provoking, stats_culled);
 }
 
-const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const WindowVertex& wa,
-                                    const WindowVertex& wb, const WindowVertex& wc, const float* va,
-                                    const float* vb, const float* vc, const float* provoking,
-                                    std::uint64_t& stats_culled) {
-  std::int64_t area2 = std::int64_t(wb.X - wa.X) * (wc.Y - wa.Y) - std::int64_t(wc.X - wa.X) * (wb.Y - wa.Y);
+bool triangle_bounds(const DrawState& st, const WindowVertex& wa, const WindowVertex& wb, const WindowVertex& wc,
+                     TriangleBounds& out, std::uint64_t& stats_culled) {
+  const std::int64_t area2 = std::int64_t(wb.X - wa.X) * (wc.Y - wa.Y) - std::int64_t(wc.X - wa.X) * (wb.Y - wa.Y);
   if (area2 == 0) {
     ++stats_culled;
-    return nullptr;
+    return false;
   }
   const bool ccw = area2 > 0;
   const bool front = ccw == st.front_is_ccw;
   if ((front && st.cull_front) || (!front && st.cull_back)) {
     ++stats_culled;
-    return nullptr;
+    return false;
   }
+  // Pixel bounds: centres 256 px + 128 inside [min, max] (>> is a floor division by 256).
+  constexpr std::int32_t half = kSubpixels / 2;
+  const std::int32_t minx = std::min({wa.X, wb.X, wc.X}), maxx = std::max({wa.X, wb.X, wc.X});
+  const std::int32_t miny = std::min({wa.Y, wb.Y, wc.Y}), maxy = std::max({wa.Y, wb.Y, wc.Y});
+  const Rect& r = st.raster_rect;
+  out.x0 = std::max((minx - half + kSubpixels - 1) >> kSubpixelBits, r.x);
+  out.y0 = std::max((miny - half + kSubpixels - 1) >> kSubpixelBits, r.y);
+  out.x1 = std::min(((maxx - half) >> kSubpixelBits) + 1, r.x + r.width);
+  out.y1 = std::min(((maxy - half) >> kSubpixelBits) + 1, r.y + r.height);
+  out.area2 = area2;
+  out.ccw = ccw;
+  out.front = front;
+  return out.x0 < out.x1 && out.y0 < out.y1;
+}
+
+const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const WindowVertex& wa,
+                                    const WindowVertex& wb, const WindowVertex& wc, const float* va,
+                                    const float* vb, const float* vc, const float* provoking,
+                                    std::uint64_t& stats_culled) {
+  TriangleBounds tb;
+  if (!triangle_bounds(st, wa, wb, wc, tb, stats_culled)) return nullptr;
+  std::int64_t area2 = tb.area2;
+  const bool front = tb.front;
   // Rasterize counter-clockwise: swap vertices 1 and 2 of a clockwise triangle.
   const WindowVertex* w[3] = {&wa, &wb, &wc};
   const float* v[3] = {va, vb, vc};
-  if (!ccw) {
+  if (!tb.ccw) {
     std::swap(w[1], w[2]);
     std::swap(v[1], v[2]);
     area2 = -area2;
   }
   const std::int32_t x[3] = {w[0]->X, w[1]->X, w[2]->X};
   const std::int32_t y[3] = {w[0]->Y, w[1]->Y, w[2]->Y};
-
-  // Pixel bounds: centres 256 px + 128 inside [min, max] (>> is a floor division by 256).
   constexpr std::int32_t half = kSubpixels / 2;
-  const std::int32_t minx = std::min({x[0], x[1], x[2]}), maxx = std::max({x[0], x[1], x[2]});
-  const std::int32_t miny = std::min({y[0], y[1], y[2]}), maxy = std::max({y[0], y[1], y[2]});
-  const Rect& r = st.raster_rect;
-  const std::int32_t x0 = std::max((minx - half + kSubpixels - 1) >> kSubpixelBits, r.x);
-  const std::int32_t y0 = std::max((miny - half + kSubpixels - 1) >> kSubpixelBits, r.y);
-  const std::int32_t x1 = std::min(((maxx - half) >> kSubpixelBits) + 1, r.x + r.width);
-  const std::int32_t y1 = std::min(((maxy - half) >> kSubpixelBits) + 1, r.y + r.height);
-  if (x0 >= x1 || y0 >= y1) return nullptr;
+  const std::int32_t x0 = tb.x0, y0 = tb.y0, x1 = tb.x1, y1 = tb.y1;
 
   auto* t = new (arena.allocate(sizeof(TriangleSetup), alignof(TriangleSetup))) TriangleSetup;
   t->state = &st;

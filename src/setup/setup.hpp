@@ -17,6 +17,13 @@ class FrameArena;
 constexpr int kSubpixelBits = 8;
 constexpr int kSubpixels = 1 << kSubpixelBits;
 
+// A vertex in window coordinates: x, y snapped to 24.8, depth, 1 / w_clip.
+struct WindowVertex {
+  std::int32_t X, Y;
+  float z;
+  float inv_w;
+};
+
 // The state every triangle of one draw shares; lives in the frame arena until the flush.
 struct DrawState {
   Shading shading = Shading::Gouraud;
@@ -41,6 +48,12 @@ struct DrawState {
   // false: the scalar path, e.g. Phong under a partial colour mask), the flat lighting and
   // the packed materials that deferred Phong shading reads.
   bool use_kernel = true;
+  // The draw's vertices, for triangles binned unset-up and set up in their tile: records of
+  // `vertex_stride` floats, their window positions, and the index list (null: sequential).
+  const float* vertices = nullptr;
+  int vertex_stride = 0;
+  const WindowVertex* windows = nullptr;
+  const std::uint32_t* indices = nullptr;
   KernelRasterState raster{};
   KernelLighting kernel_lighting{};
   float front_packed[kMaterialFloats] = {};
@@ -122,13 +135,18 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, c
                                     const float* b, const float* c, const float* provoking,
                                     std::uint64_t& stats_culled);
 
-// A vertex in window coordinates: x, y snapped to 24.8, depth, 1 / w_clip.
-struct WindowVertex {
-  std::int32_t X, Y;
-  float z;
-  float inv_w;
-};
 WindowVertex window_vertex(const DrawState& st, const float* clip_xyzw);
+
+// Facing, culling and pixel bounds of a triangle (the first part of setup, shared with binning).
+// False when it is culled, has zero area (both counted in stats_culled) or covers no pixel
+// centre of the raster rectangle's bounds.
+struct TriangleBounds {
+  std::int64_t area2;  // twice the signed window area, in 1/256^2 pixel units
+  bool ccw, front;
+  std::int32_t x0, y0, x1, y1;
+};
+bool triangle_bounds(const DrawState& st, const WindowVertex& a, const WindowVertex& b, const WindowVertex& c,
+                     TriangleBounds& out, std::uint64_t& stats_culled);
 
 // The same, from window vertices computed beforehand (once per vertex, not per triangle).
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, const WindowVertex& wa,

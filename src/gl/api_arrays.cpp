@@ -1,0 +1,312 @@
+// GL client vertex arrays (GL 2.1 section 2.8, GL 1.1 subset): the pointer commands,
+// glEnable/DisableClientState, glArrayElement, glDrawArrays, glDrawElements,
+// glInterleavedArrays and glGetPointerv. Array elements feed the immediate-mode path, so they
+// are lit, coloured and assembled exactly as glBegin/glEnd. In a display list the array data
+// is read when the list is compiled, as GL requires.
+#include "context.hpp"
+
+#include "primitive.hpp"
+
+#include <cstring>
+
+using namespace shade::gl;
+
+namespace {
+
+std::size_t type_size(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+  }
+}
+
+// Component k of element i as a float; `normalized` maps integers as colours and normals do.
+float read_component(const ClientArray& a, GLint i, int k, bool normalized) {
+  const std::size_t size = type_size(a.type);
+  const std::size_t stride = a.stride > 0 ? std::size_t(a.stride) : size * std::size_t(a.size);
+  const unsigned char* p =
+      static_cast<const unsigned char*>(a.pointer) + std::size_t(i) * stride + std::size_t(k) * size;
+  auto load = [p](auto v) {
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  switch (a.type) {
+    case GL_BYTE: { const double v = load(GLbyte{}); return normalized ? signed_to_float(v, 8) : float(v); }
+    case GL_UNSIGNED_BYTE: { const double v = load(GLubyte{}); return normalized ? unsigned_to_float(v, 8) : float(v); }
+    case GL_SHORT: { const double v = load(GLshort{}); return normalized ? signed_to_float(v, 16) : float(v); }
+    case GL_UNSIGNED_SHORT: { const double v = load(GLushort{}); return normalized ? unsigned_to_float(v, 16) : float(v); }
+    case GL_INT: { const double v = load(GLint{}); return normalized ? signed_to_float(v, 32) : float(v); }
+    case GL_UNSIGNED_INT: { const double v = load(GLuint{}); return normalized ? unsigned_to_float(v, 32) : float(v); }
+    case GL_FLOAT: return load(GLfloat{});
+    case GL_DOUBLE: return float(load(GLdouble{}));
+    default: return 0.0f;
+  }
+}
+
+glm::vec4 read_element(const ClientArray& a, GLint i, bool normalized, glm::vec4 v) {
+  for (int k = 0; k < a.size && k < 4; ++k) v[k] = read_component(a, i, k, normalized);
+  return v;
+}
+
+bool usable(const ClientArray& a) { return a.enabled && a.pointer != nullptr; }
+
+// The attributes of one array element, read now (for display lists).
+struct Element {
+  bool has_normal = false, has_color = false, has_texcoord = false, has_vertex = false;
+  glm::vec3 normal{0.0f};
+  glm::vec4 color{0.0f}, texcoord{0.0f}, vertex{0.0f};
+};
+
+Element read(const Context& c, GLint i) {
+  Element e;
+  if ((e.has_normal = usable(c.normal_array)))
+    e.normal = glm::vec3(read_element(c.normal_array, i, true, glm::vec4(0.0f)));
+  if ((e.has_color = usable(c.color_array)))
+    e.color = read_element(c.color_array, i, true, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  if ((e.has_texcoord = usable(c.texcoord_array)))
+    e.texcoord = read_element(c.texcoord_array, i, false, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  if ((e.has_vertex = usable(c.vertex_array)))
+    e.vertex = read_element(c.vertex_array, i, false, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  return e;
+}
+
+// The vertex comes last: it takes the attributes just set (GL 2.1 section 2.8).
+void emit(Context& c, const Element& e) {
+  if (e.has_normal) immediate_normal(c, e.normal);
+  if (e.has_color) immediate_color(c, e.color);
+  if (e.has_texcoord) immediate_texcoord(c, e.texcoord);
+  if (e.has_vertex) immediate_vertex(c, e.vertex);
+}
+
+void emit_index(Context& c, GLint i) {
+  if (usable(c.normal_array)) immediate_normal(c, glm::vec3(read_element(c.normal_array, i, true, glm::vec4(0.0f))));
+  if (usable(c.color_array)) immediate_color(c, read_element(c.color_array, i, true, glm::vec4(0, 0, 0, 1)));
+  if (usable(c.texcoord_array)) immediate_texcoord(c, read_element(c.texcoord_array, i, false, glm::vec4(0, 0, 0, 1)));
+  if (usable(c.vertex_array)) immediate_vertex(c, read_element(c.vertex_array, i, false, glm::vec4(0, 0, 0, 1)));
+}
+
+GLuint read_index(GLenum type, const void* indices, GLsizei k) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return static_cast<const GLubyte*>(indices)[k];
+    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, static_cast<const GLushort*>(indices) + k, 2); return v; }
+    default: { GLuint v; std::memcpy(&v, static_cast<const GLuint*>(indices) + k, 4); return v; }
+  }
+}
+
+// The checks of glDrawArrays / glDrawElements; false after setting the error.
+bool check_draw(Context& c, GLenum mode, GLsizei count, const char* where) {
+  if (!outside_begin_end(c, where)) return false;
+  if (!is_primitive_mode(mode)) {
+    set_error(c, GL_INVALID_ENUM, where);
+    return false;
+  }
+  if (count < 0) {
+    set_error(c, GL_INVALID_VALUE, where);
+    return false;
+  }
+  return true;
+}
+
+void draw_elements_now(Context& c, GLenum mode, const std::vector<Element>& elements) {
+  immediate_begin(c, mode);
+  for (const Element& e : elements) emit(c, e);
+  immediate_end(c);
+}
+
+// While compiling: records `elements` drawn with `mode`, or the error the call makes.
+void record_draw(Context& c, GLenum mode, std::vector<Element> elements) {
+  c.compiling_list->emplace_back([mode, elements = std::move(elements)](Context& x) {
+    if (!check_draw(x, mode, 0, "glDrawArrays")) return;
+    draw_elements_now(x, mode, elements);
+  });
+}
+
+void set_array(ClientArray& a, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+  a.size = size;
+  a.type = type;
+  a.stride = stride;
+  a.pointer = pointer;
+}
+
+ClientArray* client_array(Context& c, GLenum array) {
+  switch (array) {
+    case GL_VERTEX_ARRAY: return &c.vertex_array;
+    case GL_NORMAL_ARRAY: return &c.normal_array;
+    case GL_COLOR_ARRAY: return &c.color_array;
+    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord_array;
+    default: return nullptr;
+  }
+}
+
+void client_state(GLenum array, bool on, const char* where) {
+  Context* c = current();
+  if (c == nullptr) return;
+  ClientArray* a = client_array(*c, array);
+  if (a == nullptr) {
+    set_error(*c, GL_INVALID_ENUM, where);
+    return;
+  }
+  a->enabled = on;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (size < 2 || size > 4 || stride < 0) return set_error(*c, GL_INVALID_VALUE, "glVertexPointer");
+  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
+    return set_error(*c, GL_INVALID_ENUM, "glVertexPointer");
+  set_array(c->vertex_array, size, type, stride, pointer);
+}
+
+GLAPI void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (stride < 0) return set_error(*c, GL_INVALID_VALUE, "glNormalPointer");
+  if (type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
+    return set_error(*c, GL_INVALID_ENUM, "glNormalPointer");
+  set_array(c->normal_array, 3, type, stride, pointer);
+}
+
+GLAPI void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (size < 3 || size > 4 || stride < 0) return set_error(*c, GL_INVALID_VALUE, "glColorPointer");
+  if (type_size(type) == 0) return set_error(*c, GL_INVALID_ENUM, "glColorPointer");
+  set_array(c->color_array, size, type, stride, pointer);
+}
+
+GLAPI void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (size < 1 || size > 4 || stride < 0) return set_error(*c, GL_INVALID_VALUE, "glTexCoordPointer");
+  if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
+    return set_error(*c, GL_INVALID_ENUM, "glTexCoordPointer");
+  set_array(c->texcoord_array, size, type, stride, pointer);
+}
+
+GLAPI void GLAPIENTRY glEnableClientState(GLenum array) { client_state(array, true, "glEnableClientState"); }
+GLAPI void GLAPIENTRY glDisableClientState(GLenum array) { client_state(array, false, "glDisableClientState"); }
+
+GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
+  Context* c = current();
+  if (c == nullptr || params == nullptr) return;
+  switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: *params = const_cast<GLvoid*>(c->vertex_array.pointer); return;
+    case GL_NORMAL_ARRAY_POINTER: *params = const_cast<GLvoid*>(c->normal_array.pointer); return;
+    case GL_COLOR_ARRAY_POINTER: *params = const_cast<GLvoid*>(c->color_array.pointer); return;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<GLvoid*>(c->texcoord_array.pointer); return;
+    default: set_error(*c, GL_INVALID_ENUM, "glGetPointerv");
+  }
+}
+
+GLAPI void GLAPIENTRY glArrayElement(GLint i) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (i < 0) return set_error(*c, GL_INVALID_VALUE, "glArrayElement");
+  if (c->compiling) {
+    const Element e = read(*c, i);
+    c->compiling_list->emplace_back([e](Context& x) { emit(x, e); });
+    if (!c->compile_and_execute) return;
+  }
+  emit_index(*c, i);
+}
+
+GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (first < 0) return set_error(*c, GL_INVALID_VALUE, "glDrawArrays");
+  if (c->compiling) {
+    std::vector<Element> elements;
+    if (count > 0 && is_primitive_mode(mode) && usable(c->vertex_array)) {
+      elements.reserve(std::size_t(count));
+      for (GLsizei k = 0; k < count; ++k) elements.push_back(read(*c, first + k));
+    }
+    if (count < 0) {
+      c->compiling_list->emplace_back([](Context& x) { set_error(x, GL_INVALID_VALUE, "glDrawArrays"); });
+    } else {
+      record_draw(*c, mode, std::move(elements));
+    }
+    if (!c->compile_and_execute) return;
+  }
+  if (!check_draw(*c, mode, count, "glDrawArrays") || !usable(c->vertex_array)) return;
+  immediate_begin(*c, mode);
+  for (GLsizei k = 0; k < count; ++k) emit_index(*c, first + k);
+  immediate_end(*c);
+}
+
+GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  Context* c = current();
+  if (c == nullptr) return;
+  const bool type_ok = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+  if (c->compiling) {
+    if (!type_ok) {
+      c->compiling_list->emplace_back([](Context& x) { set_error(x, GL_INVALID_ENUM, "glDrawElements"); });
+    } else if (count < 0) {
+      c->compiling_list->emplace_back([](Context& x) { set_error(x, GL_INVALID_VALUE, "glDrawElements"); });
+    } else {
+      std::vector<Element> elements;
+      if (count > 0 && indices != nullptr && is_primitive_mode(mode) && usable(c->vertex_array)) {
+        elements.reserve(std::size_t(count));
+        for (GLsizei k = 0; k < count; ++k) elements.push_back(read(*c, GLint(read_index(type, indices, k))));
+      }
+      record_draw(*c, mode, std::move(elements));
+    }
+    if (!c->compile_and_execute) return;
+  }
+  if (!check_draw(*c, mode, count, "glDrawElements")) return;
+  if (!type_ok) return set_error(*c, GL_INVALID_ENUM, "glDrawElements");
+  if (indices == nullptr || !usable(c->vertex_array)) return;
+  immediate_begin(*c, mode);
+  for (GLsizei k = 0; k < count; ++k) emit_index(*c, GLint(read_index(type, indices, k)));
+  immediate_end(*c);
+}
+
+GLAPI void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (stride < 0) return set_error(*c, GL_INVALID_VALUE, "glInterleavedArrays");
+  // GL 2.1 table 2.5: which arrays a format has, their sizes, and the offsets in floats.
+  struct Layout {
+    int texcoord, color, vertex;  // sizes, 0: absent
+    bool color_ubyte, normal;
+    int color_offset, normal_offset, vertex_offset, floats;  // floats: the packed element size
+  };
+  Layout l{};
+  constexpr int f = int(sizeof(GLfloat));
+  switch (format) {
+    case GL_V2F: l = {0, 0, 2, false, false, 0, 0, 0, 2}; break;
+    case GL_V3F: l = {0, 0, 3, false, false, 0, 0, 0, 3}; break;
+    case GL_C4UB_V2F: l = {0, 4, 2, true, false, 0, 0, 1, 3}; break;
+    case GL_C4UB_V3F: l = {0, 4, 3, true, false, 0, 0, 1, 4}; break;
+    case GL_C3F_V3F: l = {0, 3, 3, false, false, 0, 0, 3, 6}; break;
+    case GL_N3F_V3F: l = {0, 0, 3, false, true, 0, 0, 3, 6}; break;
+    case GL_C4F_N3F_V3F: l = {0, 4, 3, false, true, 0, 4, 7, 10}; break;
+    case GL_T2F_V3F: l = {2, 0, 3, false, false, 0, 0, 2, 5}; break;
+    case GL_T4F_V4F: l = {4, 0, 4, false, false, 0, 0, 4, 8}; break;
+    case GL_T2F_C4UB_V3F: l = {2, 4, 3, true, false, 2, 0, 3, 6}; break;
+    case GL_T2F_C3F_V3F: l = {2, 3, 3, false, false, 2, 0, 5, 8}; break;
+    case GL_T2F_N3F_V3F: l = {2, 0, 3, false, true, 0, 2, 5, 8}; break;
+    case GL_T2F_C4F_N3F_V3F: l = {2, 4, 3, false, true, 2, 6, 9, 12}; break;
+    case GL_T4F_C4F_N3F_V4F: l = {4, 4, 4, false, true, 4, 8, 11, 15}; break;
+    default: return set_error(*c, GL_INVALID_ENUM, "glInterleavedArrays");
+  }
+  const GLsizei s = stride != 0 ? stride : GLsizei(l.floats * f);
+  const unsigned char* base = static_cast<const unsigned char*>(pointer);
+  c->texcoord_array.enabled = l.texcoord != 0;
+  if (l.texcoord) set_array(c->texcoord_array, l.texcoord, GL_FLOAT, s, base);
+  c->color_array.enabled = l.color != 0;
+  if (l.color) set_array(c->color_array, l.color, l.color_ubyte ? GL_UNSIGNED_BYTE : GL_FLOAT, s, base + l.color_offset * f);
+  c->normal_array.enabled = l.normal;
+  if (l.normal) set_array(c->normal_array, 3, GL_FLOAT, s, base + l.normal_offset * f);
+  c->vertex_array.enabled = true;
+  set_array(c->vertex_array, l.vertex, GL_FLOAT, s, base + l.vertex_offset * f);
+}
+
+}  // extern "C"

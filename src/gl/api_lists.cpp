@@ -1,0 +1,139 @@
+// GL display lists (GL 2.1 section 5.4): glGenLists, glNewList (GL_COMPILE and
+// GL_COMPILE_AND_EXECUTE), glEndList, glCallList, glCallLists, glListBase, glDeleteLists and
+// glIsList. Commands are recorded by dispatch() (context.hpp); calls nest at most
+// GL_MAX_LIST_NESTING deep, so a list that calls itself ends.
+#include "context.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+using namespace shade::gl;
+
+namespace {
+
+void call_list(Context& c, GLuint name) {
+  if (c.list_call_depth >= kMaxListNesting) return;
+  const auto it = c.lists->lists.find(name);
+  if (it == c.lists->lists.end()) return;  // an undefined list does nothing (GL 2.1 5.4)
+  const std::shared_ptr<const DisplayList> list = it->second;  // kept alive while it runs
+  ++c.list_call_depth;
+  for (const ListCommand& command : *list) command(c);
+  --c.list_call_depth;
+}
+
+// Reads name k of glCallLists' array as GL 2.1 table 5.2 says.
+bool list_name(GLenum type, const void* lists, GLsizei k, GLuint& out) {
+  const auto* b = static_cast<const unsigned char*>(lists);
+  switch (type) {
+    case GL_BYTE: out = GLuint(GLint(reinterpret_cast<const GLbyte*>(b)[k])); return true;
+    case GL_UNSIGNED_BYTE: out = b[k]; return true;
+    case GL_SHORT: { GLshort v; std::memcpy(&v, b + 2 * k, 2); out = GLuint(GLint(v)); return true; }
+    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, b + 2 * k, 2); out = v; return true; }
+    case GL_INT: { GLint v; std::memcpy(&v, b + 4 * k, 4); out = GLuint(v); return true; }
+    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, b + 4 * k, 4); out = v; return true; }
+    case GL_FLOAT: { GLfloat v; std::memcpy(&v, b + 4 * k, 4); out = std::isfinite(v) ? GLuint(GLint(v)) : 0; return true; }
+    case GL_2_BYTES: out = GLuint(b[2 * k]) << 8 | b[2 * k + 1]; return true;
+    case GL_3_BYTES: out = GLuint(b[3 * k]) << 16 | GLuint(b[3 * k + 1]) << 8 | b[3 * k + 2]; return true;
+    case GL_4_BYTES:
+      out = GLuint(b[4 * k]) << 24 | GLuint(b[4 * k + 1]) << 16 | GLuint(b[4 * k + 2]) << 8 | b[4 * k + 3];
+      return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI GLuint GLAPIENTRY glGenLists(GLsizei range) {
+  Context* c = current();
+  if (c == nullptr || !outside_begin_end(*c, "glGenLists")) return 0;
+  if (range < 0) {
+    set_error(*c, GL_INVALID_VALUE, "glGenLists");
+    return 0;
+  }
+  if (range == 0) return 0;
+  // The block after the largest name in use, as Mesa's hash table hands out.
+  GLuint largest = 0;
+  for (const auto& entry : c->lists->lists) largest = std::max(largest, entry.first);
+  for (const auto& entry : c->lists->reserved) largest = std::max(largest, entry.first);
+  if (largest > std::numeric_limits<GLuint>::max() - GLuint(range)) {
+    set_error(*c, GL_OUT_OF_MEMORY, "glGenLists");
+    return 0;
+  }
+  for (GLuint k = 1; k <= GLuint(range); ++k) c->lists->reserved[largest + k] = true;
+  return largest + 1;
+}
+
+GLAPI void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
+  Context* c = current();
+  if (c == nullptr || !outside_begin_end(*c, "glNewList")) return;
+  if (list == 0) return set_error(*c, GL_INVALID_VALUE, "glNewList");
+  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return set_error(*c, GL_INVALID_ENUM, "glNewList");
+  if (c->compiling) return set_error(*c, GL_INVALID_OPERATION, "glNewList");
+  c->compiling = true;
+  c->compile_and_execute = mode == GL_COMPILE_AND_EXECUTE;
+  c->compiling_name = list;
+  c->compiling_list = std::make_shared<DisplayList>();
+}
+
+GLAPI void GLAPIENTRY glEndList(void) {
+  Context* c = current();
+  if (c == nullptr || !outside_begin_end(*c, "glEndList")) return;
+  if (!c->compiling) return set_error(*c, GL_INVALID_OPERATION, "glEndList");
+  c->lists->lists[c->compiling_name] = std::move(c->compiling_list);
+  c->lists->reserved.erase(c->compiling_name);
+  c->compiling = false;
+  c->compile_and_execute = false;
+  c->compiling_name = 0;
+  c->compiling_list.reset();
+}
+
+GLAPI void GLAPIENTRY glCallList(GLuint list) {
+  dispatch([=](Context& c) { call_list(c, list); });
+}
+
+GLAPI void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+  Context* c = current();
+  if (c == nullptr) return;
+  std::vector<GLuint> names;
+  GLuint probe = 0;
+  const bool type_ok = list_name(type, "\0\0\0\0", 0, probe);
+  if (n > 0 && type_ok && lists != nullptr) {
+    names.resize(std::size_t(n));
+    for (GLsizei k = 0; k < n; ++k) list_name(type, lists, k, names[std::size_t(k)]);
+  }
+  // The base is the one in force when the command executes (GL 2.1 section 5.4).
+  dispatch([=, names = std::move(names)](Context& x) {
+    if (n < 0) return set_error(x, GL_INVALID_VALUE, "glCallLists");
+    if (!type_ok) return set_error(x, GL_INVALID_ENUM, "glCallLists");
+    for (GLuint name : names) call_list(x, x.list_base + name);
+  });
+}
+
+GLAPI void GLAPIENTRY glListBase(GLuint base) {
+  dispatch([=](Context& c) {
+    if (!outside_begin_end(c, "glListBase")) return;
+    c.list_base = base;
+  });
+}
+
+GLAPI void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
+  Context* c = current();
+  if (c == nullptr || !outside_begin_end(*c, "glDeleteLists")) return;
+  if (range < 0) return set_error(*c, GL_INVALID_VALUE, "glDeleteLists");
+  const GLuint last = GLuint(std::min<std::uint64_t>(std::uint64_t(list) + std::uint64_t(range),
+                                                     std::numeric_limits<GLuint>::max()));
+  auto in_range = [&](GLuint name) { return name >= list && name < last; };
+  std::erase_if(c->lists->lists, [&](const auto& entry) { return in_range(entry.first); });
+  std::erase_if(c->lists->reserved, [&](const auto& entry) { return in_range(entry.first); });
+}
+
+GLAPI GLboolean GLAPIENTRY glIsList(GLuint list) {
+  Context* c = current();
+  if (c == nullptr || !outside_begin_end(*c, "glIsList")) return GL_FALSE;
+  return c->lists->lists.count(list) ? GL_TRUE : GL_FALSE;
+}
+
+}  // extern "C"

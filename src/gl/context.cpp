@@ -1,0 +1,311 @@
+// The GL context (see context.hpp): defaults, the sticky error, the binding of the OSMesa
+// buffer to a shade::Framebuffer, and the translation of GL state into a shade::DrawCall.
+#include "context.hpp"
+
+#include "primitive.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace shade::gl {
+namespace {
+
+thread_local Context* g_current = nullptr;
+
+bool debug_enabled() {
+  static const bool enabled = [] {
+    const char* v = std::getenv("SHADE_GL_DEBUG");
+    return v != nullptr && v[0] != '\0' && v[0] != '0';
+  }();
+  return enabled;
+}
+
+const char* error_name(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "GL error";
+  }
+}
+
+// Bytes per pixel of an OSMesa buffer format, 0 when the format/type pair is not supported.
+int bytes_per_pixel(GLenum format, GLenum type) {
+  if (type == GL_UNSIGNED_BYTE) {
+    switch (format) {
+      case OSMESA_RGBA: case OSMESA_BGRA: case OSMESA_ARGB: return 4;
+      case OSMESA_RGB: case OSMESA_BGR: return 3;
+      default: return 0;
+    }
+  }
+  if (type == GL_UNSIGNED_SHORT_5_6_5 && format == OSMESA_RGB_565) return 2;
+  return 0;
+}
+
+// The user's pixel (x, y) (window coordinates) of a shadowed buffer.
+std::uint8_t* user_pixel(Context& c, int x, int y) {
+  const int row_length = c.row_length > 0 ? c.row_length : c.width;
+  const int row = c.y_up ? y : c.height - 1 - y;
+  const int bpp = bytes_per_pixel(c.format, c.buffer_type);
+  return static_cast<std::uint8_t*>(c.buffer) + (std::ptrdiff_t(row) * row_length + x) * bpp;
+}
+
+// RGBA8 <-> the user's format. 5-6-5 expands by bit replication (x << 3 | x >> 2), as Mesa's
+// format unpacking does.
+void to_user(GLenum format, const std::uint8_t* rgba, std::uint8_t* p) {
+  switch (format) {
+    case OSMESA_BGRA: p[0] = rgba[2]; p[1] = rgba[1]; p[2] = rgba[0]; p[3] = rgba[3]; break;
+    case OSMESA_ARGB: p[0] = rgba[3]; p[1] = rgba[0]; p[2] = rgba[1]; p[3] = rgba[2]; break;
+    case OSMESA_RGB: p[0] = rgba[0]; p[1] = rgba[1]; p[2] = rgba[2]; break;
+    case OSMESA_BGR: p[0] = rgba[2]; p[1] = rgba[1]; p[2] = rgba[0]; break;
+    case OSMESA_RGB_565: {
+      // Rounded to 5 and 6 bits: c * 31 / 255 to nearest.
+      const unsigned r = (rgba[0] * 31u + 127u) / 255u, g = (rgba[1] * 63u + 127u) / 255u,
+                     b = (rgba[2] * 31u + 127u) / 255u;
+      const std::uint16_t v = std::uint16_t((r << 11) | (g << 5) | b);
+      std::memcpy(p, &v, 2);
+      break;
+    }
+    default: std::memcpy(p, rgba, 4); break;
+  }
+}
+
+void from_user(GLenum format, const std::uint8_t* p, std::uint8_t* rgba) {
+  switch (format) {
+    case OSMESA_BGRA: rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = p[3]; break;
+    case OSMESA_ARGB: rgba[0] = p[1]; rgba[1] = p[2]; rgba[2] = p[3]; rgba[3] = p[0]; break;
+    case OSMESA_RGB: rgba[0] = p[0]; rgba[1] = p[1]; rgba[2] = p[2]; rgba[3] = 255; break;
+    case OSMESA_BGR: rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = 255; break;
+    case OSMESA_RGB_565: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      const unsigned r = (v >> 11) & 31u, g = (v >> 5) & 63u, b = v & 31u;
+      rgba[0] = std::uint8_t(r << 3 | r >> 2);
+      rgba[1] = std::uint8_t(g << 2 | g >> 4);
+      rgba[2] = std::uint8_t(b << 3 | b >> 2);
+      rgba[3] = 255;
+      break;
+    }
+    default: std::memcpy(rgba, p, 4); break;
+  }
+}
+
+Shading shading_of(GLenum model) {
+  switch (model) {
+    case GL_FLAT: return Shading::Flat;
+    case GL_PHONG_WIN: return Shading::Phong;
+    default: return Shading::Gouraud;
+  }
+}
+
+Face face_of(GLenum face) {
+  return face == GL_FRONT ? Face::Front : face == GL_BACK ? Face::Back : Face::FrontAndBack;
+}
+
+ColorMaterialMode color_material_mode_of(GLenum mode) {
+  switch (mode) {
+    case GL_EMISSION: return ColorMaterialMode::Emission;
+    case GL_AMBIENT: return ColorMaterialMode::Ambient;
+    case GL_DIFFUSE: return ColorMaterialMode::Diffuse;
+    case GL_SPECULAR: return ColorMaterialMode::Specular;
+    default: return ColorMaterialMode::AmbientAndDiffuse;
+  }
+}
+
+CompareFunc compare_of(GLenum f) {
+  switch (f) {
+    case GL_NEVER: return CompareFunc::Never;
+    case GL_LESS: return CompareFunc::Less;
+    case GL_EQUAL: return CompareFunc::Equal;
+    case GL_LEQUAL: return CompareFunc::LessEqual;
+    case GL_GREATER: return CompareFunc::Greater;
+    case GL_NOTEQUAL: return CompareFunc::NotEqual;
+    case GL_GEQUAL: return CompareFunc::GreaterEqual;
+    default: return CompareFunc::Always;
+  }
+}
+
+void apply_tracked(Material& m, GLenum mode, const glm::vec4& color) {
+  switch (mode) {
+    case GL_EMISSION: m.emission = color; break;
+    case GL_AMBIENT: m.ambient = color; break;
+    case GL_DIFFUSE: m.diffuse = color; break;
+    case GL_SPECULAR: m.specular = color; break;
+    default: m.ambient = color; m.diffuse = color; break;
+  }
+}
+
+}  // namespace
+
+Context::Context(GLenum format_, GLint depth_bits_, std::shared_ptr<ListStore> lists_, Renderer renderer_)
+    : format(format_), depth_bits(depth_bits_), renderer(std::move(renderer_)), lists(std::move(lists_)) {
+  for (int i = 0; i < kMaxLights; ++i) lights[std::size_t(i)] = Light::gl_default(i);
+  for (Light& l : lights) l.eye_space = true;
+  material_snapshots.reserve(4);
+}
+
+MatrixStack& Context::current_stack() {
+  if (matrix_mode == GL_PROJECTION) return projection;
+  if (matrix_mode == GL_TEXTURE) return texture;
+  return modelview;
+}
+
+Context* current() { return g_current; }
+void make_current(Context* context) { g_current = context; }
+
+void set_error(Context& c, GLenum code, const char* where) {
+  if (debug_enabled()) std::fprintf(stderr, "shadegl: %s in %s\n", error_name(code), where);
+  if (c.error == GL_NO_ERROR) c.error = code;
+}
+
+bool outside_begin_end(Context& c, const char* where) {
+  if (!c.in_begin_end) return true;
+  set_error(c, GL_INVALID_OPERATION, where);
+  return false;
+}
+
+bool ensure_framebuffer(Context& c) {
+  if (c.buffer == nullptr) return false;
+  if (!c.framebuffer_stale && c.framebuffer) return true;
+  // The old framebuffer's queued pixels land first; its depth carries over when the size is
+  // unchanged (Mesa keeps the depth buffer of a same-sized drawable).
+  c.renderer.finish();
+  if (c.shadow) finish(c);
+  std::vector<float> depth;
+  if (c.framebuffer && c.framebuffer->width() == c.width && c.framebuffer->height() == c.height) {
+    depth.resize(std::size_t(c.width) * std::size_t(c.height));
+    for (int y = 0; y < c.height; ++y)
+      std::memcpy(depth.data() + std::size_t(y) * std::size_t(c.width), c.framebuffer->depth_row(y),
+                  std::size_t(c.width) * sizeof(float));
+  }
+  c.framebuffer.reset();
+  const int row_length = c.row_length > 0 ? c.row_length : c.width;
+  c.shadow = !(c.format == OSMESA_RGBA && c.buffer_type == GL_UNSIGNED_BYTE);
+  Expected<Framebuffer> fb =
+      c.shadow ? Framebuffer::create(c.width, c.height)
+               : Framebuffer::wrap(static_cast<std::uint8_t*>(c.buffer), c.width, c.height, row_length, !c.y_up);
+  if (!fb) {
+    if (debug_enabled()) std::fprintf(stderr, "shadegl: %s\n", fb.message().c_str());
+    return false;
+  }
+  c.framebuffer.emplace(std::move(*fb));
+  if (c.shadow) {
+    // The shadow starts as the user's pixels, so that drawing without a clear keeps them.
+    for (int y = 0; y < c.height; ++y) {
+      std::uint8_t* row = c.framebuffer->row(y);
+      for (int x = 0; x < c.width; ++x) from_user(c.format, user_pixel(c, x, y), row + 4 * x);
+    }
+  }
+  if (!depth.empty())
+    for (int y = 0; y < c.height; ++y)
+      std::memcpy(c.framebuffer->depth_row(y), depth.data() + std::size_t(y) * std::size_t(c.width),
+                  std::size_t(c.width) * sizeof(float));
+  c.framebuffer_stale = false;
+  return true;
+}
+
+void finish(Context& c) {
+  c.renderer.finish();
+  if (!c.shadow || !c.framebuffer || c.buffer == nullptr) return;
+  for (int y = 0; y < c.height; ++y) {
+    const std::uint8_t* row = c.framebuffer->row(y);
+    for (int x = 0; x < c.width; ++x) to_user(c.format, row + 4 * x, user_pixel(c, x, y));
+  }
+}
+
+void track_color_material(Context& c) {
+  if (!c.color_material) return;
+  if (c.color_material_face != GL_BACK) apply_tracked(c.front_material, c.color_material_mode, c.current_color);
+  if (c.color_material_face != GL_FRONT) apply_tracked(c.back_material, c.color_material_mode, c.current_color);
+}
+
+void draw_vertices(Context& c, GLenum mode) {
+  const std::uint32_t n = std::uint32_t(c.vertices.size());
+  if (n == 0 || c.viewport_width == 0 || c.viewport_height == 0) return;
+  if (!ensure_framebuffer(c)) return;
+  c.scratch_indices.clear();
+  DrawCall call;
+  call.primitive = assemble(mode, n, c.scratch_indices);
+  if (c.scratch_indices.empty()) return;
+
+  c.scratch_positions.resize(n);
+  c.scratch_normals.resize(n);
+  c.scratch_colors.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const ImmediateVertex& v = c.vertices[i];
+    c.scratch_positions[i] = v.position;
+    c.scratch_normals[i] = v.normal;
+    c.scratch_colors[i] = v.color;
+  }
+  call.positions = c.scratch_positions;
+  call.normals = c.scratch_normals;
+  call.colors = c.scratch_colors;
+  if (c.material_snapshots.size() > 1) {
+    // glMaterial inside glBegin/glEnd: each vertex takes the material current at its glVertex.
+    c.scratch_front.resize(n);
+    c.scratch_back.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const auto& m = c.material_snapshots[c.vertices[i].material];
+      c.scratch_front[i] = m.first;
+      c.scratch_back[i] = m.second;
+    }
+    call.front_materials = c.scratch_front;
+    call.back_materials = c.scratch_back;
+  }
+  call.indices = c.scratch_indices;
+
+  call.eye_from_object = c.modelview.top();
+  call.clip_from_eye = c.projection.top();
+  call.normal_mode = c.normalize ? NormalMode::Normalize
+                     : c.rescale_normal ? NormalMode::Rescale
+                                        : NormalMode::AsTransformed;
+  call.lighting = c.lighting;
+  c.scratch_lights.clear();
+  for (int i = 0; i < kMaxLights; ++i)
+    if (c.light_enabled[std::size_t(i)]) c.scratch_lights.push_back(c.lights[std::size_t(i)]);
+  call.lights = c.scratch_lights;
+  call.light_model = c.light_model;
+  const auto& first = c.material_snapshots.empty() ? std::make_pair(c.front_material, c.back_material)
+                                                    : c.material_snapshots.front();
+  call.front_material = first.first;
+  call.back_material = first.second;
+  call.color_material = ColorMaterial{c.color_material, face_of(c.color_material_face),
+                                      color_material_mode_of(c.color_material_mode)};
+  call.shading = shading_of(c.shade_model);
+
+  call.viewport = Viewport{c.viewport_x, c.viewport_y, c.viewport_width, c.viewport_height};
+  call.depth_near = c.depth_near;
+  call.depth_far = c.depth_far;
+  if (c.scissor_test) call.scissor = Rect{c.scissor_x, c.scissor_y, c.scissor_width, c.scissor_height};
+  // Without a depth buffer the depth test always passes and nothing is written (GL 2.1 4.1.6).
+  call.depth_test = c.depth_test && c.depth_bits > 0;
+  call.depth_func = compare_of(c.depth_func);
+  call.depth_write = c.depth_mask;
+  call.color_mask = c.color_mask;
+  call.cull = c.cull_face;
+  call.cull_face = face_of(c.cull_face_mode);
+  call.front_face = c.front_face == GL_CW ? Winding::Clockwise : Winding::CounterClockwise;
+
+  const Status s = c.renderer.draw(*c.framebuffer, call);
+  if (!s && debug_enabled()) std::fprintf(stderr, "shadegl: draw skipped: %s\n", s.message().c_str());
+}
+
+void clear_buffers(Context& c, GLbitfield mask) {
+  if (!ensure_framebuffer(c)) return;
+  const bool any_color = c.color_mask[0] || c.color_mask[1] || c.color_mask[2] || c.color_mask[3];
+  std::optional<glm::vec4> color;
+  if ((mask & GL_COLOR_BUFFER_BIT) && any_color) color = c.clear_color;
+  std::optional<float> depth;
+  if ((mask & GL_DEPTH_BUFFER_BIT) && c.depth_mask && c.depth_bits > 0) depth = c.clear_depth;
+  if (!color && !depth) return;
+  std::optional<Rect> area;
+  if (c.scissor_test) area = Rect{c.scissor_x, c.scissor_y, c.scissor_width, c.scissor_height};
+  c.renderer.clear(*c.framebuffer, color, depth, area, c.color_mask);
+}
+
+}  // namespace shade::gl

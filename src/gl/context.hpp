@@ -1,0 +1,255 @@
+// The GL context: all OpenGL 1.1 state shadegl implements (spec/lighting.md sections 2-8 and
+// the GL 1.1 state tables), the sticky error, display lists and the OSMesa buffer binding.
+// Internal to libshadegl; the C entry points in api_*.cpp and osmesa.cpp work on it.
+#pragma once
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <shade/shade.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+// The GL_WIN_phong_shading enums (glext.h has them, gl.h does not).
+#ifndef GL_PHONG_WIN
+#define GL_PHONG_WIN 0x80EA
+#define GL_PHONG_HINT_WIN 0x80EB
+#endif
+
+namespace shade::gl {
+
+constexpr int kMaxLights = 8;
+constexpr int kMaxModelviewDepth = 32;
+constexpr int kMaxProjectionDepth = 2;
+constexpr int kMaxTextureDepth = 2;
+constexpr int kMaxListNesting = 64;
+constexpr int kMaxViewportSize = Framebuffer::kMaxSize;
+constexpr int kColorBits = 8;
+
+struct Context;
+
+// One compiled command of a display list: it runs the command's implementation (never the
+// recording entry point), so that executing a list inside glNewList records nothing more.
+using ListCommand = std::function<void(Context&)>;
+using DisplayList = std::vector<ListCommand>;
+
+// Display lists, shared between contexts created with a share list (OSMesa sharelist).
+struct ListStore {
+  std::unordered_map<GLuint, std::shared_ptr<const DisplayList>> lists;
+  // Names handed out by glGenLists but not yet given a list: glIsList is false for them.
+  std::unordered_map<GLuint, bool> reserved;
+};
+
+struct MatrixStack {
+  explicit MatrixStack(int max) : max_depth(max) {}
+  std::vector<glm::mat4> stack{glm::mat4(1.0f)};
+  int max_depth;
+  glm::mat4& top() { return stack.back(); }
+  const glm::mat4& top() const { return stack.back(); }
+};
+
+// A client array as glVertexPointer & co. set it; `pointer` is the user's memory.
+struct ClientArray {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;
+};
+
+// glPixelStore parameters of one direction (pack: glReadPixels; unpack: stored only).
+struct PixelStore {
+  GLint alignment = 4;
+  GLint row_length = 0;
+  GLint skip_pixels = 0;
+  GLint skip_rows = 0;
+  bool swap_bytes = false;
+  bool lsb_first = false;
+};
+
+// A vertex of glBegin/glEnd: the current attributes when glVertex was called. `material`
+// indexes the context's material snapshots (glMaterial inside glBegin/glEnd).
+struct ImmediateVertex {
+  glm::vec4 position;
+  glm::vec3 normal;
+  glm::vec4 color;
+  std::uint32_t material;
+};
+
+struct Context {
+  Context(GLenum format, GLint depth_bits, std::shared_ptr<ListStore> lists, Renderer renderer);
+
+  // ---- OSMesa binding ----
+  GLenum format;
+  GLint depth_bits;  // 0, 16, 24 or 32; there are no stencil or accumulation buffers
+  void* buffer = nullptr;
+  GLenum buffer_type = 0;
+  GLsizei width = 0, height = 0;
+  GLint row_length = 0;  // OSMESA_ROW_LENGTH, 0: the width
+  bool y_up = true;      // OSMESA_Y_UP
+  // The framebuffer drawn into: it wraps `buffer` (OSMESA_RGBA) or is a shadow copy that
+  // finish() converts into `buffer` (the other formats). Rebuilt when the binding changes.
+  std::optional<Framebuffer> framebuffer;
+  bool framebuffer_stale = true;
+  bool shadow = false;
+  Renderer renderer;
+  bool viewport_initialized = false;
+  std::vector<std::uint8_t> depth_export;  // OSMesaGetDepthBuffer's copy, bottom row first
+
+  // ---- errors ----
+  GLenum error = GL_NO_ERROR;
+
+  // ---- transform ----
+  GLenum matrix_mode = GL_MODELVIEW;
+  MatrixStack modelview{kMaxModelviewDepth};
+  MatrixStack projection{kMaxProjectionDepth};
+  MatrixStack texture{kMaxTextureDepth};
+  GLint viewport_x = 0, viewport_y = 0;
+  GLsizei viewport_width = 0, viewport_height = 0;
+  float depth_near = 0.0f, depth_far = 1.0f;
+  bool normalize = false;
+  bool rescale_normal = false;
+
+  // ---- current attributes ----
+  glm::vec4 current_color{1.0f, 1.0f, 1.0f, 1.0f};
+  glm::vec3 current_normal{0.0f, 0.0f, 1.0f};
+  glm::vec4 current_texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+
+  // ---- lighting (lights in eye coordinates, as glLight stored them) ----
+  bool lighting = false;
+  std::array<Light, kMaxLights> lights;
+  std::array<bool, kMaxLights> light_enabled{};
+  LightModel light_model;
+  Material front_material, back_material;
+  std::array<glm::vec3, 2> color_indexes{glm::vec3(0.0f, 1.0f, 1.0f), glm::vec3(0.0f, 1.0f, 1.0f)};
+  bool color_material = false;
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  GLenum shade_model = GL_SMOOTH;
+
+  // ---- rasterization ----
+  GLenum front_face = GL_CCW;
+  bool cull_face = false;
+  GLenum cull_face_mode = GL_BACK;
+  GLenum polygon_mode_front = GL_FILL, polygon_mode_back = GL_FILL;
+
+  // ---- per-fragment operations and clears ----
+  bool scissor_test = false;
+  GLint scissor_x = 0, scissor_y = 0;
+  GLsizei scissor_width = 0, scissor_height = 0;
+  bool depth_test = false;
+  GLenum depth_func = GL_LESS;
+  bool depth_mask = true;
+  std::array<bool, 4> color_mask{true, true, true, true};
+  bool dither = true;  // accepted and queried; 8-bit output is never dithered
+  glm::vec4 clear_color{0.0f};
+  float clear_depth = 1.0f;
+
+  // ---- hints ----
+  GLenum perspective_correction_hint = GL_DONT_CARE;
+  GLenum point_smooth_hint = GL_DONT_CARE;
+  GLenum line_smooth_hint = GL_DONT_CARE;
+  GLenum polygon_smooth_hint = GL_DONT_CARE;
+  GLenum fog_hint = GL_DONT_CARE;
+  GLenum phong_hint = GL_DONT_CARE;
+
+  // ---- pixel store ----
+  PixelStore pack, unpack;
+
+  // ---- client arrays ----
+  ClientArray vertex_array{false, 4, GL_FLOAT, 0, nullptr};
+  ClientArray normal_array{false, 3, GL_FLOAT, 0, nullptr};
+  ClientArray color_array{false, 4, GL_FLOAT, 0, nullptr};
+  ClientArray texcoord_array{false, 4, GL_FLOAT, 0, nullptr};
+
+  // ---- glBegin / glEnd ----
+  bool in_begin_end = false;
+  GLenum begin_mode = GL_POINTS;
+  std::vector<ImmediateVertex> vertices;
+  // Front and back material at each glMaterial inside glBegin/glEnd (index 0: at glBegin).
+  std::vector<std::pair<Material, Material>> material_snapshots;
+
+  // ---- display lists ----
+  std::shared_ptr<ListStore> lists;
+  GLuint list_base = 0;
+  bool compiling = false;
+  bool compile_and_execute = false;
+  GLuint compiling_name = 0;
+  std::shared_ptr<DisplayList> compiling_list;
+  int list_call_depth = 0;
+
+  // ---- scratch streams of one draw, reused to avoid allocation ----
+  std::vector<glm::vec4> scratch_positions, scratch_colors;
+  std::vector<glm::vec3> scratch_normals;
+  std::vector<Material> scratch_front, scratch_back;
+  std::vector<std::uint32_t> scratch_indices;
+  std::vector<Light> scratch_lights;
+
+  std::string renderer_name;  // glGetString(GL_RENDERER)
+
+  MatrixStack& current_stack();
+};
+
+// The calling thread's current context (OSMesaMakeCurrent), or null.
+Context* current();
+void make_current(Context* context);
+
+// Records `code` unless an earlier error is still unread (the first error sticks, GL 2.1
+// section 2.5). `where` names the call for SHADE_GL_DEBUG=1, which prints every error.
+void set_error(Context& c, GLenum code, const char* where);
+
+// True when outside glBegin/glEnd; otherwise sets GL_INVALID_OPERATION and returns false.
+bool outside_begin_end(Context& c, const char* where);
+
+// Runs a list-compilable command: records it while a list is being compiled (and runs it too
+// in GL_COMPILE_AND_EXECUTE), otherwise runs it on the current context. Without a current
+// context the call does nothing.
+template <class F> void dispatch(F&& command) {
+  Context* c = current();
+  if (c == nullptr) return;
+  if (c->compiling) {
+    c->compiling_list->emplace_back(command);
+    if (!c->compile_and_execute) return;
+  }
+  command(*c);
+}
+
+// Binds the framebuffer to the OSMesa buffer if the binding changed; false if there is none.
+bool ensure_framebuffer(Context& c);
+// Writes every queued pixel into the user's buffer (and converts a shadow framebuffer).
+void finish(Context& c);
+// Draws the vertices of one glBegin/glEnd (or array draw) held in c.vertices.
+void draw_vertices(Context& c, GLenum mode);
+// Clears per glClear's mask with the current clear values, scissor and masks.
+void clear_buffers(Context& c, GLbitfield mask);
+
+// Colour material: copies the current colour into the tracked material components.
+void track_color_material(Context& c);
+
+// The immediate-mode path (api_vertex.cpp), shared by the array commands: glBegin, glEnd, the
+// current attributes and glVertex, with their errors.
+void immediate_begin(Context& c, GLenum mode);
+void immediate_end(Context& c);
+void immediate_vertex(Context& c, const glm::vec4& v);
+void immediate_color(Context& c, const glm::vec4& v);
+void immediate_normal(Context& c, const glm::vec3& n);
+void immediate_texcoord(Context& c, const glm::vec4& t);
+
+// A depth value as a fixed-point depth buffer of `bits` bits stores it (glReadPixels and
+// OSMesaGetDepthBuffer report GL_DEPTH_BITS of precision, like Mesa's buffers).
+double quantize_depth(float d, int bits);
+
+// Integer to float conversions of GL 2.1 table 2.9: unsigned c / (2^b - 1), signed
+// (2c + 1) / (2^b - 1).
+inline float unsigned_to_float(double c, int bits) { return float(c / (std::ldexp(1.0, bits) - 1.0)); }
+inline float signed_to_float(double c, int bits) { return float((2.0 * c + 1.0) / (std::ldexp(1.0, bits) - 1.0)); }
+
+}  // namespace shade::gl

@@ -1,0 +1,255 @@
+// The OSMesa context API (Mesa's GL/osmesa.h, as Mesa 22's Gallium front end behaves): contexts
+// with a colour format and depth bits, bound to a user buffer of GL_UNSIGNED_BYTE pixels (bottom
+// row first unless OSMESA_Y_UP is 0), one current context per thread, and the buffer queries.
+#include "context.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <unordered_set>
+
+using namespace shade::gl;
+
+// The opaque handle of GL/osmesa.h.
+struct osmesa_context {
+  explicit osmesa_context(Context&& c) : gl(std::move(c)) {}
+  Context gl;
+};
+
+namespace shade::gl {
+OSMESAproc lookup_proc(const char* name);  // proc_table.cpp
+}
+
+namespace {
+
+thread_local OSMesaContext g_current_handle = nullptr;
+
+// Live contexts, so that a destroyed or foreign handle is refused instead of used.
+std::mutex g_live_mutex;
+std::unordered_set<OSMesaContext> g_live;
+
+bool alive(OSMesaContext c) {
+  std::lock_guard<std::mutex> lock(g_live_mutex);
+  return c != nullptr && g_live.count(c) != 0;
+}
+
+bool supported_format(GLenum format) {
+  return format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB || format == OSMESA_RGB ||
+         format == OSMESA_BGR || format == OSMESA_RGB_565;
+}
+
+bool type_fits(GLenum format, GLenum type) {
+  return format == OSMESA_RGB_565 ? type == GL_UNSIGNED_SHORT_5_6_5 : type == GL_UNSIGNED_BYTE;
+}
+
+// Depth bits as Mesa rounds a request up to a buffer format: 0, 16, 24 or 32.
+GLint depth_format_bits(GLint requested) {
+  if (requested <= 0) return 0;
+  if (requested <= 16) return 16;
+  if (requested <= 24) return 24;
+  return 32;
+}
+
+OSMesaContext create(GLenum format, GLint depth_bits, OSMesaContext share) {
+  if (!supported_format(format)) return nullptr;
+  if (share != nullptr && !alive(share)) return nullptr;
+  shade::Expected<shade::Renderer> renderer = shade::Renderer::create();
+  if (!renderer) return nullptr;
+  auto lists = share != nullptr ? share->gl.lists : std::make_shared<ListStore>();
+  const std::string name = std::string("shade ") + SHADE_VERSION_STRING + " software rasterizer (" +
+                           (renderer->backend() == shade::Backend::Reference ? "reference" : "tiled") + ", " +
+                           std::to_string(renderer->threads()) + " threads)";
+  Context gl(format, depth_format_bits(depth_bits), std::move(lists), std::move(*renderer));
+  gl.renderer_name = name;
+  OSMesaContext handle = new osmesa_context(std::move(gl));
+  std::lock_guard<std::mutex> lock(g_live_mutex);
+  g_live.insert(handle);
+  return handle;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist) {
+  // Mesa's Gallium front end gives this call a 24-bit depth buffer.
+  return create(format, 24, sharelist);
+}
+
+// Stencil and accumulation buffers are not implemented: requests for them are accepted and
+// GL_STENCIL_BITS / GL_ACCUM_*_BITS report 0.
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint /*stencilBits*/,
+                                                      GLint /*accumBits*/, OSMesaContext sharelist) {
+  return create(format, depthBits, sharelist);
+}
+
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList, OSMesaContext sharelist) {
+  GLenum format = OSMESA_RGBA;
+  GLint depth = 0, major = 1, minor = 0;
+  for (int i = 0; attribList != nullptr && attribList[i] != 0; i += 2) {
+    const int value = attribList[i + 1];
+    switch (attribList[i]) {
+      case OSMESA_FORMAT: format = GLenum(value); break;
+      case OSMESA_DEPTH_BITS: depth = value; break;
+      case OSMESA_STENCIL_BITS: case OSMESA_ACCUM_BITS: break;  // accepted, not implemented
+      case OSMESA_PROFILE:
+        // Only the compatibility profile has the fixed-function pipeline.
+        if (value != OSMESA_COMPAT_PROFILE) return nullptr;
+        break;
+      case OSMESA_CONTEXT_MAJOR_VERSION: major = value; break;
+      case OSMESA_CONTEXT_MINOR_VERSION: minor = value; break;
+      default: return nullptr;  // an unknown attribute, as Mesa refuses it
+    }
+  }
+  // The context is OpenGL 1.1: a request for a later version cannot be met.
+  if (major < 1 || major > 1 || minor < 0 || minor > 1) return nullptr;
+  return create(format, depth, sharelist);
+}
+
+GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
+  if (!alive(ctx)) return;
+  {
+    std::lock_guard<std::mutex> lock(g_live_mutex);
+    g_live.erase(ctx);
+  }
+  finish(ctx->gl);
+  if (g_current_handle == ctx) {
+    g_current_handle = nullptr;
+    make_current(nullptr);
+  }
+  delete ctx;
+}
+
+GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
+                                             GLsizei height) {
+  if (ctx == nullptr && buffer == nullptr) {
+    // Releases the current context.
+    if (g_current_handle != nullptr) finish(g_current_handle->gl);
+    g_current_handle = nullptr;
+    make_current(nullptr);
+    return GL_TRUE;
+  }
+  if (!alive(ctx) || buffer == nullptr || width < 1 || height < 1 || width > shade::Framebuffer::kMaxSize ||
+      height > shade::Framebuffer::kMaxSize || !type_fits(ctx->gl.format, type))
+    return GL_FALSE;
+  if (g_current_handle != nullptr && g_current_handle != ctx) finish(g_current_handle->gl);
+  Context& c = ctx->gl;
+  if (c.buffer != buffer || c.buffer_type != type || c.width != width || c.height != height) {
+    finish(c);
+    c.buffer = buffer;
+    c.buffer_type = type;
+    c.width = width;
+    c.height = height;
+    c.framebuffer_stale = true;
+  }
+  if (!ensure_framebuffer(c)) return GL_FALSE;
+  if (!c.viewport_initialized) {
+    // The first binding sets the viewport and scissor box to the buffer (GL 2.1 2.11.1, 4.1.2).
+    c.viewport_width = c.scissor_width = width;
+    c.viewport_height = c.scissor_height = height;
+    c.viewport_initialized = true;
+  }
+  g_current_handle = ctx;
+  make_current(&c);
+  return GL_TRUE;
+}
+
+GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) { return g_current_handle; }
+
+GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
+  Context* c = current();
+  if (c == nullptr) return;
+  switch (pname) {
+    case OSMESA_ROW_LENGTH:
+      if (value < 0) return set_error(*c, GL_INVALID_VALUE, "OSMesaPixelStore");
+      c->row_length = value;
+      break;
+    case OSMESA_Y_UP: c->y_up = value != 0; break;
+    default: return set_error(*c, GL_INVALID_ENUM, "OSMesaPixelStore");
+  }
+  c->framebuffer_stale = true;
+  ensure_framebuffer(*c);
+}
+
+GLAPI void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
+  Context* c = current();
+  if (c == nullptr || value == nullptr) return;
+  switch (pname) {
+    case OSMESA_WIDTH: *value = c->width; return;
+    case OSMESA_HEIGHT: *value = c->height; return;
+    case OSMESA_FORMAT: *value = GLint(c->format); return;
+    case OSMESA_TYPE: *value = GLint(c->buffer_type); return;
+    case OSMESA_ROW_LENGTH: *value = c->row_length; return;
+    case OSMESA_Y_UP: *value = c->y_up ? 1 : 0; return;
+    case OSMESA_MAX_WIDTH: case OSMESA_MAX_HEIGHT: *value = shade::Framebuffer::kMaxSize; return;
+    default: set_error(*c, GL_INVALID_ENUM, "OSMesaGetIntegerv");
+  }
+}
+
+GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext ctx, GLint* width, GLint* height,
+                                                GLint* bytesPerValue, void** buffer) {
+  auto none = [&]() -> GLboolean {
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (bytesPerValue) *bytesPerValue = 0;
+    if (buffer) *buffer = nullptr;
+    return GL_FALSE;
+  };
+  if (!alive(ctx)) return none();
+  Context& c = ctx->gl;
+  if (c.depth_bits == 0 || !ensure_framebuffer(c)) return none();
+  finish(c);
+  // A copy in Mesa's layout: 16 bits -> 2-byte values, 24 bits -> 4-byte values with the depth
+  // in the low 24 bits (Z24X8), 32 bits -> 4-byte values; rows bottom first.
+  const int bpv = c.depth_bits == 16 ? 2 : 4;
+  const double scale = std::ldexp(1.0, c.depth_bits) - 1.0;
+  c.depth_export.resize(std::size_t(c.width) * std::size_t(c.height) * std::size_t(bpv));
+  for (int y = 0; y < c.height; ++y) {
+    const float* row = c.framebuffer->depth_row(y);
+    for (int x = 0; x < c.width; ++x) {
+      const double q = std::round(quantize_depth(row[x], c.depth_bits) * scale);
+      std::uint8_t* p = c.depth_export.data() + (std::size_t(y) * std::size_t(c.width) + std::size_t(x)) * std::size_t(bpv);
+      if (bpv == 2) {
+        const std::uint16_t v = std::uint16_t(q);
+        std::memcpy(p, &v, 2);
+      } else {
+        const std::uint32_t v = std::uint32_t(q);
+        std::memcpy(p, &v, 4);
+      }
+    }
+  }
+  if (width) *width = c.width;
+  if (height) *height = c.height;
+  if (bytesPerValue) *bytesPerValue = bpv;
+  if (buffer) *buffer = c.depth_export.data();
+  return GL_TRUE;
+}
+
+GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext ctx, GLint* width, GLint* height, GLint* format,
+                                                void** buffer) {
+  if (!alive(ctx) || ctx->gl.buffer == nullptr) {
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (format) *format = 0;
+    if (buffer) *buffer = nullptr;
+    return GL_FALSE;
+  }
+  Context& c = ctx->gl;
+  finish(c);
+  if (width) *width = c.width;
+  if (height) *height = c.height;
+  if (format) *format = GLint(c.format);
+  if (buffer) *buffer = c.buffer;
+  return GL_TRUE;
+}
+
+GLAPI OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* funcName) {
+  return funcName != nullptr ? lookup_proc(funcName) : nullptr;
+}
+
+// Colour is always clamped (the buffers are fixed point); post-processing filters do not exist.
+GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean) {}
+GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext, const char*, unsigned) {}
+
+}  // extern "C"

@@ -1,0 +1,23 @@
+// GL primitive types (GL 2.1 section 2.6.1) to the independent lists a shade::DrawCall draws:
+// points, line segments (pairs) and triangles (triples), as indices into the vertices given
+// between glBegin and glEnd. Every list keeps GL's provoking vertex last (spec section 6) and
+// every triangle keeps the winding GL gives it.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <shade/shade.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace shade::gl {
+
+// True when `mode` is one of the ten glBegin modes.
+bool is_primitive_mode(GLenum mode);
+
+// Appends to `indices` the list for `count` vertices drawn with `mode` and returns its kind.
+// Incomplete trailing primitives are dropped, as GL does.
+Primitive assemble(GLenum mode, std::uint32_t count, std::vector<std::uint32_t>& indices);
+
+}  // namespace shade::gl

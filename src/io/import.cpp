@@ -1,0 +1,415 @@
+// Assimp import (import.hpp): read without post-processing, check the structure ourselves
+// (Assimp's ValidateDataStructure rejects files that are fine to draw, such as a light without a
+// node, and accepts none that we would not catch), triangulate, then walk the node graph.
+#include "io/import.hpp"
+
+#include "io/assimp_assert.hpp"
+#include "io/light_map.hpp"
+#include "io/material_map.hpp"
+#include "io/precheck.hpp"
+#include "io/texture_average.hpp"
+
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <new>
+#include <optional>
+#include <unordered_map>
+
+namespace shade::io {
+
+namespace {
+
+// Node graphs deeper than this, or with more nodes, are cut (a hostile file can describe an
+// exponential instance tree).
+constexpr int kMaxNodeDepth = 256;
+constexpr std::size_t kMaxInstances = std::size_t(1) << 20;
+// Assimp messages kept for --verbose.
+constexpr std::size_t kMaxLogLines = 20;
+
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// Collects Assimp's warnings and errors while a file is read.
+class LogCollector final : public Assimp::LogStream {
+public:
+  void write(const char* message) override {
+    if (lines.size() < kMaxLogLines && message) lines.push_back("Assimp: " + one_line(message));
+  }
+  std::vector<std::string> lines;
+};
+
+// Attaches a LogCollector to Assimp's global logger for one import.
+class ScopedAssimpLog {
+public:
+  explicit ScopedAssimpLog(LogCollector& collector) : collector_(collector) {
+    Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);
+    Assimp::DefaultLogger::get()->attachStream(&collector_, Assimp::Logger::Warn | Assimp::Logger::Err);
+  }
+  ~ScopedAssimpLog() {
+    Assimp::DefaultLogger::get()->detachStream(&collector_, 0);
+    Assimp::DefaultLogger::kill();
+  }
+  ScopedAssimpLog(const ScopedAssimpLog&) = delete;
+  ScopedAssimpLog& operator=(const ScopedAssimpLog&) = delete;
+
+private:
+  LogCollector& collector_;
+};
+
+glm::mat4 to_glm(const aiMatrix4x4& m) {
+  // aiMatrix4x4 is row-major (a1..a4 the first row); glm indexes [column][row].
+  return glm::mat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
+}
+
+bool finite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+glm::mat4 global_transform(const aiNode* node) {
+  glm::mat4 world(1.0f);
+  for (int depth = 0; node && depth < kMaxNodeDepth; node = node->mParent, ++depth)
+    world = to_glm(node->mTransformation) * world;
+  return world;
+}
+
+// Assimp's error text, one line, with its typical "file ... " noise turned into our wording.
+std::string import_error(const std::string& path, const std::string& assimp_message) {
+  const std::string message = one_line(assimp_message);
+  if (message.find("bad_alloc") != std::string::npos) return "ran out of memory while importing";
+  if (message.find("No suitable reader found") != std::string::npos) {
+    const std::string ext = lower_extension(path);
+    return ext.empty() ? "unknown format: no importer recognises the file's content"
+                       : "unknown format: no importer reads '." + ext + "' files or recognises the content";
+  }
+  if (message.empty()) return "cannot be imported (Assimp gave no reason)";
+  return "cannot be imported: " + message;
+}
+
+// Null pointers and out-of-range indices that Assimp's post-processing would trip over.
+Status check_structure(const aiScene& scene) {
+  if (scene.mNumMeshes > 0 && !scene.mMeshes) return Status::error("malformed: the mesh list is missing");
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (!mesh) return Status::error("malformed: mesh " + std::to_string(m) + " is missing");
+    const std::string which = "malformed: mesh " + std::to_string(m);
+    if (mesh->mNumVertices > 0 && !mesh->mVertices) return Status::error(which + " has no vertex array");
+    if (mesh->mNumFaces > 0 && !mesh->mFaces) return Status::error(which + " has no face array");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices > 0 && !face.mIndices)
+        return Status::error(which + " face " + std::to_string(f) + " has no indices");
+      for (unsigned i = 0; i < face.mNumIndices; ++i)
+        if (face.mIndices[i] >= mesh->mNumVertices)
+          return Status::error(which + " face " + std::to_string(f) + " uses vertex " +
+                               std::to_string(face.mIndices[i]) + " of " + std::to_string(mesh->mNumVertices));
+    }
+  }
+  if (scene.mNumMaterials > 0 && !scene.mMaterials) return Status::error("malformed: the material list is missing");
+  if (scene.mNumLights > 0 && !scene.mLights) return Status::error("malformed: the light list is missing");
+  if (scene.mNumCameras > 0 && !scene.mCameras) return Status::error("malformed: the camera list is missing");
+  return Status::success();
+}
+
+struct BuiltMesh {
+  std::shared_ptr<const Mesh> mesh;
+  std::size_t material = 0;
+};
+
+class ModelBuilder {
+public:
+  ModelBuilder(const aiScene& scene, const std::string& path, SourceFormat format, const ImportOptions& options,
+               ImportedModel& out)
+      : scene_(scene), format_(format), options_(options), out_(out),
+        directory_(std::filesystem::path(path).parent_path().string()) {}
+
+  void build_materials() {
+    for (unsigned i = 0; i < scene_.mNumMaterials; ++i) {
+      const aiMaterial* material = scene_.mMaterials[i];
+      MaterialFacts facts = material ? read_material_facts(*material) : MaterialFacts{};
+      if (options_.texture_colors && !facts.diffuse_texture.empty()) {
+        std::string where;
+        facts.texture_average = cached_texture(facts.diffuse_texture, where);
+        out_.notes.push_back("material '" + facts.name + "': texture " + facts.diffuse_texture +
+                             (facts.texture_average ? " drawn as its average colour" : " not found or not decodable; ignored"));
+      }
+      MappedMaterial mapped = map_material(facts);
+      for (std::string& note : mapped.notes) out_.notes.push_back(std::move(note));
+      materials_.push_back(std::move(mapped));
+    }
+    if (materials_.empty()) materials_.push_back(map_material(MaterialFacts{}));
+    out_.stats.materials = scene_.mNumMaterials;
+  }
+
+  void build_meshes() {
+    for (unsigned m = 0; m < scene_.mNumMeshes; ++m) meshes_.push_back(build_one(*scene_.mMeshes[m], m));
+  }
+
+  void walk(const aiNode* node, const glm::mat4& parent, int depth) {
+    if (depth > kMaxNodeDepth) {
+      if (!depth_warned_) out_.warnings.push_back("node graph deeper than " + std::to_string(kMaxNodeDepth) + " levels; the deeper part is not drawn");
+      depth_warned_ = true;
+      return;
+    }
+    const glm::mat4 world = parent * to_glm(node->mTransformation);
+    if (!finite(world)) {
+      out_.warnings.push_back("node '" + std::string(node->mName.C_Str()) + "' has a NaN or infinite transform; not drawn");
+      return;
+    }
+    for (unsigned i = 0; i < node->mNumMeshes && node->mMeshes; ++i) {
+      const unsigned index = node->mMeshes[i];
+      if (index >= meshes_.size() || !meshes_[index].mesh) continue;
+      if (out_.objects.size() >= kMaxInstances) {
+        if (!instances_warned_) out_.warnings.push_back("more than " + std::to_string(kMaxInstances) + " mesh instances; the rest are not drawn");
+        instances_warned_ = true;
+        return;
+      }
+      add_instance(meshes_[index], world);
+    }
+    for (unsigned c = 0; c < node->mNumChildren && node->mChildren; ++c)
+      if (node->mChildren[c]) walk(node->mChildren[c], world, depth + 1);
+  }
+
+  // No root node: every mesh once, untransformed.
+  void add_all_meshes_untransformed() {
+    for (const BuiltMesh& built : meshes_)
+      if (built.mesh) add_instance(built, glm::mat4(1.0f));
+  }
+
+  void build_lights() {
+    for (unsigned i = 0; i < scene_.mNumLights; ++i) {
+      const aiLight* light = scene_.mLights[i];
+      if (!light) continue;
+      const aiNode* node = scene_.mRootNode ? scene_.mRootNode->FindNode(light->mName) : nullptr;
+      if (!node && light->mType != aiLightSource_AMBIENT)
+        out_.notes.push_back("light '" + std::string(light->mName.C_Str()) + "' has no node; placed in world coordinates");
+      const MappedLight mapped =
+          map_light(read_light_facts(*light), node ? global_transform(node) : glm::mat4(1.0f), format_, options_.light_intensity);
+      for (const std::string& note : mapped.notes) out_.notes.push_back(note);
+      if (mapped.light) out_.lights.push_back(*mapped.light);
+      if (light->mType == aiLightSource_AMBIENT) {
+        out_.ambient += mapped.ambient;
+        out_.has_ambient_light = true;
+      }
+    }
+  }
+
+  void build_cameras() {
+    constexpr float kDegreesPerRadian = 180.0f / glm::pi<float>();
+    for (unsigned i = 0; i < scene_.mNumCameras; ++i) {
+      const aiCamera* camera = scene_.mCameras[i];
+      if (!camera) continue;
+      const aiNode* node = scene_.mRootNode ? scene_.mRootNode->FindNode(camera->mName) : nullptr;
+      const glm::mat4 world = node ? global_transform(node) : glm::mat4(1.0f);
+      FileCamera c;
+      c.name = camera->mName.C_Str();
+      c.eye = glm::vec3(world * glm::vec4(camera->mPosition.x, camera->mPosition.y, camera->mPosition.z, 1.0f));
+      c.forward = glm::mat3(world) * glm::vec3(camera->mLookAt.x, camera->mLookAt.y, camera->mLookAt.z);
+      c.up = glm::mat3(world) * glm::vec3(camera->mUp.x, camera->mUp.y, camera->mUp.z);
+      if (camera->mOrthographicWidth > 0.0f) {
+        c.orthographic = true;
+        c.orthographic_half_width = camera->mOrthographicWidth;
+      } else if (format_ == SourceFormat::Gltf) {
+        // Assimp's glTF importer stores yfov * aspectRatio (yfov alone when the aspect is 0).
+        const float aspect = camera->mAspect > 0.0f ? camera->mAspect : 1.0f;
+        c.fov_degrees = camera->mHorizontalFOV / aspect * kDegreesPerRadian;
+        c.fov_is_vertical = true;
+      } else {
+        // The other importers store the full horizontal angle (Assimp's documentation says
+        // half; the Collada, FBX, 3DS, NFF and Blender importers all write the full one).
+        c.fov_degrees = camera->mHorizontalFOV * kDegreesPerRadian;
+        c.fov_is_vertical = false;
+      }
+      out_.cameras.push_back(c);
+    }
+  }
+
+private:
+  std::optional<glm::vec4> cached_texture(const std::string& reference, std::string& where) {
+    const auto it = textures_.find(reference);
+    if (it != textures_.end()) return it->second;
+    const auto average = average_color_of_texture(scene_, directory_, reference, where);
+    textures_.emplace(reference, average);
+    return average;
+  }
+
+  BuiltMesh build_one(const aiMesh& mesh, unsigned index) {
+    BuiltMesh built;
+    built.material = mesh.mMaterialIndex < materials_.size() ? mesh.mMaterialIndex : 0;
+    const std::string name = mesh.mName.length > 0 ? "mesh '" + std::string(mesh.mName.C_Str()) + "'"
+                                                   : "mesh " + std::to_string(index);
+    std::vector<std::uint32_t> triangles;
+    triangles.reserve(std::size_t(mesh.mNumFaces) * 3);
+    std::size_t lines = 0, points = 0, polygons = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 3)
+        triangles.insert(triangles.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+      else if (face.mNumIndices == 2)
+        ++lines;
+      else if (face.mNumIndices == 1)
+        ++points;
+      else if (face.mNumIndices > 3)
+        ++polygons;  // Triangulate left it (it cannot fail silently, but never trust)
+    }
+    out_.stats.lines += lines;
+    out_.stats.points += points;
+    if (polygons > 0) out_.warnings.push_back(name + ": " + std::to_string(polygons) + " polygons could not be triangulated");
+    if (triangles.empty() || mesh.mNumVertices == 0) return built;
+
+    static_assert(sizeof(aiVector3D) == sizeof(glm::vec3) && sizeof(aiColor4D) == sizeof(glm::vec4));
+    TriangleSoup soup;
+    soup.positions = {reinterpret_cast<const glm::vec3*>(mesh.mVertices), mesh.mNumVertices};
+    if (mesh.mNormals) soup.normals = {reinterpret_cast<const glm::vec3*>(mesh.mNormals), mesh.mNumVertices};
+    if (mesh.mColors[0]) soup.colors = {reinterpret_cast<const glm::vec4*>(mesh.mColors[0]), mesh.mNumVertices};
+    soup.triangles = triangles;
+    MeshBuildResult result = build_mesh(soup, options_.mesh);
+
+    out_.stats.dropped_nonfinite += result.dropped_nonfinite;
+    out_.stats.dropped_degenerate += result.dropped_degenerate;
+    out_.stats.dropped_out_of_range += result.dropped_out_of_range;
+    if (result.dropped_nonfinite > 0)
+      out_.warnings.push_back(name + ": " + std::to_string(result.dropped_nonfinite) +
+                              " triangles with a NaN or infinite vertex not drawn");
+    if (result.dropped_out_of_range > 0)
+      out_.warnings.push_back(name + ": " + std::to_string(result.dropped_out_of_range) +
+                              " triangles with an out-of-range index not drawn");
+    if (result.dropped_degenerate > 0)
+      out_.notes.push_back(name + ": " + std::to_string(result.dropped_degenerate) + " zero-area triangles removed");
+    if (result.bad_file_normals > 0)
+      out_.warnings.push_back(name + ": " + std::to_string(result.bad_file_normals) +
+                              " normals are NaN, infinite or zero; the mesh's normals were generated");
+    if (result.generated_normals) ++out_.stats.generated_normal_meshes;
+    if (result.mesh.indices.empty()) return built;
+
+    const MappedMaterial& material = materials_[built.material];
+    Mesh& m = result.mesh;
+    if (!m.colors.empty() && format_ == SourceFormat::Gltf) {
+      // glTF: COLOR_0 multiplies the base colour (here the mapped diffuse).
+      for (glm::vec4& c : m.colors) c *= material.material.diffuse;
+    }
+    if (!material.lit && m.colors.empty()) m.colors.assign(m.positions.size(), material.unlit_color);
+    out_.stats.meshes += 1;
+    out_.stats.triangles += m.indices.size() / 3;
+    out_.stats.vertices += m.positions.size();
+    built.mesh = std::make_shared<const Mesh>(std::move(m));
+    return built;
+  }
+
+  void add_instance(const BuiltMesh& built, const glm::mat4& world) {
+    const MappedMaterial& material = materials_[built.material];
+    SceneObject object;
+    object.mesh = built.mesh;
+    object.world_from_object = world;
+    object.front_material = material.material;
+    object.back_material = material.material;
+    object.lighting = material.lit;
+    if (!built.mesh->colors.empty() && material.lit)
+      object.color_material = ColorMaterial{true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
+    out_.objects.push_back(std::move(object));
+    ++out_.stats.instances;
+  }
+
+  const aiScene& scene_;
+  SourceFormat format_;
+  const ImportOptions& options_;
+  ImportedModel& out_;
+  std::string directory_;
+  std::vector<MappedMaterial> materials_;
+  std::vector<BuiltMesh> meshes_;
+  std::unordered_map<std::string, std::optional<glm::vec4>> textures_;
+  bool depth_warned_ = false;
+  bool instances_warned_ = false;
+};
+
+std::string no_triangles_message(const ImportStats& stats, unsigned meshes) {
+  std::string detail;
+  if (stats.lines > 0 || stats.points > 0) {
+    detail = " (it has " + std::to_string(stats.lines) + " lines and " + std::to_string(stats.points) +
+             " points; shade draws triangles only so far)";
+  } else if (stats.dropped_nonfinite + stats.dropped_degenerate + stats.dropped_out_of_range > 0) {
+    detail = " (every triangle has a NaN/infinite vertex, zero area or a bad index)";
+  } else if (meshes == 0) {
+    detail = " (no meshes)";
+  }
+  return "has no triangles to draw" + detail;
+}
+
+}  // namespace
+
+bool assimp_reads_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext.empty()) return false;
+  Assimp::Importer importer;
+  return importer.IsExtensionSupported("." + ext);
+}
+
+Expected<ImportedModel> import_model(const std::string& path, const ImportOptions& options) {
+  assimp_assertions_throw();
+  if (options.precheck)
+    if (Status s = precheck_model_file(path); !s) return s;
+
+  ImportedModel model;
+  model.path = path;
+  model.format = format_from_path(path);
+  LogCollector log;
+  try {
+    ScopedAssimpLog scoped_log(log);
+    Assimp::Importer importer;
+    // Files that hold only a skeleton or an animation (BVH, some MD5) would be drawn as
+    // Assimp's made-up bone pyramids: report them as having no geometry instead.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    const aiScene* scene = importer.ReadFile(path, 0);
+    if (!scene) return Status::error(import_error(path, importer.GetErrorString()));
+    if (Status s = check_structure(*scene); !s) return s;
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+    if (!scene) return Status::error(import_error(path, importer.GetErrorString()));
+    if (model.format == SourceFormat::Gltf && scene->mMetaData) {
+      // glTF 1 files (.gltf too) carry their version; only glTF 2 conventions are special.
+      aiString version;
+      if (scene->mMetaData->Get("SourceAsset_FormatVersion", version) && version.length > 0 && version.data[0] == '1')
+        model.format = SourceFormat::Other;
+    }
+
+    ModelBuilder builder(*scene, path, model.format, options, model);
+    builder.build_materials();
+    builder.build_meshes();
+    if (scene->mRootNode) {
+      builder.walk(scene->mRootNode, glm::mat4(1.0f), 0);
+    } else {
+      model.notes.push_back("the file has no node graph; its meshes are drawn untransformed");
+      builder.add_all_meshes_untransformed();
+    }
+    if (model.objects.empty()) return Status::error(no_triangles_message(model.stats, scene->mNumMeshes));
+    builder.build_lights();
+    builder.build_cameras();
+  } catch (const std::bad_alloc&) {
+    return Status::error("ran out of memory while importing");
+  } catch (const std::exception& e) {
+    return Status::error("cannot be imported: " + one_line(e.what()));
+  }
+  if (model.stats.lines > 0 || model.stats.points > 0)
+    model.warnings.push_back(std::to_string(model.stats.lines) + " lines and " + std::to_string(model.stats.points) +
+                             " points not drawn (shade draws triangles only so far)");
+  for (std::string& line : log.lines) model.notes.push_back(std::move(line));
+  return model;
+}
+
+}  // namespace shade::io

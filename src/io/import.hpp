@@ -1,0 +1,63 @@
+// Reads a model file through Assimp into shade's scene vocabulary: one SceneObject per mesh
+// instance of the node graph (node transforms in world_from_object), materials mapped by
+// material_map.hpp, the file's lights in world coordinates (light_map.hpp) and its cameras.
+// Every failure is an Expected error whose message does not name the file (the caller does).
+#pragma once
+
+#include "io/framing.hpp"
+#include "io/mesh_build.hpp"
+#include "io/source_format.hpp"
+
+#include <shade/shade.hpp>
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace shade::io {
+
+struct ImportOptions {
+  MeshBuildOptions mesh;
+  // Run precheck_model_file() first (off only in tests that feed Assimp hostile files).
+  bool precheck = true;
+  // Approximate diffuse textures by their average colour (texture_average.hpp).
+  bool texture_colors = true;
+  // Scales the colours of the file's lights.
+  float light_intensity = 1.0f;
+};
+
+struct ImportStats {
+  std::size_t meshes = 0;         // meshes with at least one triangle drawn
+  std::size_t instances = 0;      // objects (a mesh used by several nodes counts once each)
+  std::size_t triangles = 0;      // over the meshes (not the instances), after filtering
+  std::size_t vertices = 0;
+  std::size_t materials = 0;
+  std::size_t dropped_nonfinite = 0;
+  std::size_t dropped_degenerate = 0;
+  std::size_t dropped_out_of_range = 0;
+  std::size_t lines = 0;   // not drawn: shade rasterizes triangles only for now
+  std::size_t points = 0;  // likewise
+  std::size_t generated_normal_meshes = 0;
+};
+
+struct ImportedModel {
+  std::string path;
+  SourceFormat format = SourceFormat::Other;
+  std::vector<SceneObject> objects;
+  std::vector<Light> lights;        // world coordinates (eye_space false)
+  glm::vec3 ambient{0.0f};          // the sum of the file's ambient lights
+  bool has_ambient_light = false;
+  std::vector<FileCamera> cameras;  // world coordinates
+  ImportStats stats;
+  std::vector<std::string> warnings;  // worth telling every user: something was not drawn
+  std::vector<std::string> notes;     // details for --verbose
+};
+
+Expected<ImportedModel> import_model(const std::string& path, const ImportOptions& options = {});
+
+// True when some Assimp importer claims the extension of `path`.
+bool assimp_reads_extension(const std::string& path);
+
+}  // namespace shade::io

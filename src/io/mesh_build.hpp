@@ -1,0 +1,56 @@
+// Turns an imported triangle list into a shade::Mesh that is safe to draw: triangles with an
+// out-of-range index, a NaN/Inf vertex or zero area are dropped (only those triangles, never
+// the whole mesh), normals are taken from the file, generated smooth with a crease angle, or
+// made flat, and vertices that end up identical are shared. Object coordinates throughout.
+#pragma once
+
+#include <shade/shade.hpp>
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace shade::io {
+
+struct MeshBuildOptions {
+  // Generated normals are averaged across an edge when the faces meet at less than this angle
+  // (degrees; 0 gives faceted normals, 180 smooths everything).
+  float crease_angle_degrees = 60.0f;
+  // One normal per triangle, replacing the file's normals.
+  bool flat_normals = false;
+};
+
+// The input: per-vertex streams (normals and colors empty or one per position) and three
+// indices per triangle.
+struct TriangleSoup {
+  std::span<const glm::vec3> positions;
+  std::span<const glm::vec3> normals;
+  std::span<const glm::vec4> colors;
+  std::span<const std::uint32_t> triangles;
+};
+
+struct MeshBuildResult {
+  Mesh mesh;  // Primitive::Triangles, indexed, unit normals, finite positions
+  std::size_t triangles_in = 0;
+  std::size_t dropped_out_of_range = 0;  // an index >= the vertex count
+  std::size_t dropped_nonfinite = 0;     // a NaN or infinite position
+  std::size_t dropped_degenerate = 0;    // a repeated vertex or zero area
+  // The file's normals were missing (or some were NaN, infinite or zero) and were generated.
+  bool generated_normals = false;
+  std::size_t bad_file_normals = 0;  // file normals that were NaN, infinite or zero
+};
+
+MeshBuildResult build_mesh(const TriangleSoup& soup, const MeshBuildOptions& options);
+
+// Smooth normals for the corners of `triangles` (three indices each, all valid, no zero-area
+// triangle): corners at the same position share the angle-weighted average of the normals of
+// the faces around it that meet their own face at less than `crease_angle_degrees`. Returns one
+// unit normal per corner (3 per triangle).
+std::vector<glm::vec3> smooth_corner_normals(std::span<const glm::vec3> positions,
+                                             std::span<const std::uint32_t> triangles,
+                                             float crease_angle_degrees);
+
+}  // namespace shade::io

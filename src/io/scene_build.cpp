@@ -1,0 +1,284 @@
+// Scene assembly and rendering (scene_build.hpp).
+#include "io/scene_build.hpp"
+
+#include "io/rig.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+namespace shade::io {
+
+namespace {
+
+std::string lower(std::string_view text) {
+  std::string s(text);
+  std::transform(s.begin(), s.end(), s.begin(), [](char c) { return char(std::tolower(static_cast<unsigned char>(c))); });
+  return s;
+}
+
+template <class T> void take(std::optional<T>& base, const std::optional<T>& over) {
+  if (over) base = over;
+}
+
+// A light of a model file, carried by the model entry's transform into the picture's world.
+Light moved(const Light& light, const glm::mat4& world_from_model) {
+  Light l = light;
+  l.position = world_from_model * light.position;
+  const glm::vec3 direction = glm::mat3(world_from_model) * light.spot_direction;
+  const float length = glm::length(direction);
+  if (length > 0.0f && std::isfinite(length)) l.spot_direction = direction / length;
+  if (light.position.w == 0.0f) {
+    const glm::vec3 towards = glm::vec3(l.position);
+    const float n = glm::length(towards);
+    if (n > 0.0f && std::isfinite(n)) l.position = glm::vec4(towards / n, 0.0f);
+  }
+  return l;
+}
+
+FileCamera moved(const FileCamera& camera, const glm::mat4& world_from_model) {
+  FileCamera c = camera;
+  c.eye = glm::vec3(world_from_model * glm::vec4(camera.eye, 1.0f));
+  c.forward = glm::mat3(world_from_model) * camera.forward;
+  c.up = glm::mat3(world_from_model) * camera.up;
+  return c;
+}
+
+// The transform that puts the objects' bounding sphere at the origin with `radius`.
+glm::mat4 fit_transform(const std::vector<SceneObject>& objects, float radius) {
+  const BoundingSphere sphere = bounding_sphere(objects);
+  if (!sphere.valid || !(sphere.radius > 0.0f)) return glm::mat4(1.0f);
+  const float scale = radius / sphere.radius;
+  glm::mat4 m(scale);
+  m[3] = glm::vec4(-sphere.center * scale, 1.0f);
+  return m;
+}
+
+bool drew_nothing(const Renderer& renderer) { return renderer.stats().triangles_drawn == 0; }
+
+}  // namespace
+
+std::optional<ShadingChoice> parse_shading_choice(std::string_view text) {
+  const std::string s = lower(text);
+  if (s == "flat") return ShadingChoice::Flat;
+  if (s == "gouraud" || s == "smooth") return ShadingChoice::Gouraud;
+  if (s == "phong") return ShadingChoice::Phong;
+  if (s == "all") return ShadingChoice::All;
+  return std::nullopt;
+}
+
+const char* to_string(ShadingChoice choice) {
+  switch (choice) {
+    case ShadingChoice::Flat: return "flat";
+    case ShadingChoice::Gouraud: return "gouraud";
+    case ShadingChoice::Phong: return "phong";
+    case ShadingChoice::All: return "all";
+  }
+  return "?";
+}
+
+Material MaterialOverride::applied_to(Material m) const {
+  if (ambient) m.ambient = *ambient;
+  if (diffuse) m.diffuse = *diffuse;
+  if (specular) m.specular = *specular;
+  if (emission) m.emission = *emission;
+  if (shininess) m.shininess = *shininess;
+  return m;
+}
+
+PictureSettings merged(PictureSettings base, const PictureSettings& over) {
+  take(base.width, over.width);
+  take(base.height, over.height);
+  take(base.shading, over.shading);
+  take(base.background, over.background);
+  take(base.ambient, over.ambient);
+  take(base.local_viewer, over.local_viewer);
+  take(base.two_sided, over.two_sided);
+  take(base.separate_specular, over.separate_specular);
+  take(base.up, over.up);
+  if (over.camera) {
+    base.camera = over.camera;
+    base.camera_depth_given = over.camera_depth_given;
+  }
+  take(base.auto_frame, over.auto_frame);
+  take(base.file_camera, over.file_camera);
+  base.lights.insert(base.lights.end(), over.lights.begin(), over.lights.end());
+  take(base.file_lights, over.file_lights);
+  take(base.default_lights, over.default_lights);
+  take(base.light_intensity, over.light_intensity);
+  take(base.cull_back_faces, over.cull_back_faces);
+  take(base.normal_mode, over.normal_mode);
+  take(base.crease_angle_degrees, over.crease_angle_degrees);
+  take(base.flat_normals, over.flat_normals);
+  return base;
+}
+
+Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportOptions& import_options) {
+  const PictureSettings& s = d.settings;
+  AssembledScene out;
+  out.width = s.width.value_or(kDefaultWidth);
+  out.height = s.height.value_or(kDefaultHeight);
+  out.shading = s.shading.value_or(ShadingChoice::Phong);
+  out.up = s.up.value_or(UpAxis::PosY);
+  out.auto_frame = s.auto_frame.value_or(AutoFrame{});
+  if (d.models.empty()) return Status::error("the scene has no models");
+
+  Scene& scene = out.scene;
+  scene.background = s.background.value_or(kDefaultBackground);
+  scene.light_model.ambient = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
+  scene.light_model.two_sided = s.two_sided.value_or(true);
+  scene.light_model.local_viewer = s.local_viewer.value_or(false);
+  scene.light_model.separate_specular = s.separate_specular.value_or(false);
+  scene.cull_back_faces = s.cull_back_faces.value_or(false);
+  scene.normal_mode = s.normal_mode.value_or(NormalMode::Normalize);
+  scene.shading = out.shading == ShadingChoice::All ? Shading::Phong : static_cast<Shading>(out.shading);
+
+  const bool use_file_lights = s.file_lights.value_or(true);
+  std::vector<Light> file_lights;
+  glm::vec3 file_ambient(0.0f);
+  bool any_file_ambient = false;
+  std::optional<FileCamera> file_camera;
+  std::string file_camera_owner;
+  const bool several = d.models.size() > 1;
+
+  for (const ModelEntry& entry : d.models) {
+    const std::string prefix = several ? entry.label + ": " : "";
+    std::vector<SceneObject> objects;
+    if (entry.shape) {
+      SceneObject o;
+      o.mesh = entry.shape;
+      objects.push_back(o);
+    } else {
+      ImportOptions options = import_options;
+      options.mesh.crease_angle_degrees =
+          entry.crease_angle_degrees.value_or(s.crease_angle_degrees.value_or(options.mesh.crease_angle_degrees));
+      options.mesh.flat_normals = entry.flat_normals.value_or(s.flat_normals.value_or(options.mesh.flat_normals));
+      options.light_intensity = s.light_intensity.value_or(options.light_intensity);
+      Expected<ImportedModel> model = import_model(entry.file, options);
+      if (!model) return Status::error(entry.label + ": " + model.message());
+      objects = std::move(model->objects);
+      for (const std::string& w : model->warnings) out.warnings.push_back(prefix + w);
+      for (const std::string& n : model->notes) out.notes.push_back(prefix + n);
+      const ImportStats& st = model->stats;
+      out.stats.meshes += st.meshes;
+      out.stats.instances += st.instances;
+      out.stats.triangles += st.triangles;
+      out.stats.vertices += st.vertices;
+      out.stats.materials += st.materials;
+      out.stats.dropped_nonfinite += st.dropped_nonfinite;
+      out.stats.dropped_degenerate += st.dropped_degenerate;
+      out.stats.dropped_out_of_range += st.dropped_out_of_range;
+      out.stats.lines += st.lines;
+      out.stats.points += st.points;
+      out.stats.generated_normal_meshes += st.generated_normal_meshes;
+      glm::mat4 world = entry.transform;
+      if (entry.fit_radius) world = world * fit_transform(objects, *entry.fit_radius);
+      if (use_file_lights) {
+        for (const Light& l : model->lights) file_lights.push_back(moved(l, world));
+        if (model->has_ambient_light) {
+          file_ambient += model->ambient;
+          any_file_ambient = true;
+        }
+      }
+      if (!file_camera && !model->cameras.empty()) {
+        file_camera = moved(model->cameras.front(), world);
+        file_camera_owner = entry.label;
+      }
+      for (SceneObject& o : objects) o.world_from_object = world * o.world_from_object;
+    }
+    if (entry.shape) {
+      glm::mat4 world = entry.transform;
+      if (entry.fit_radius) world = world * fit_transform(objects, *entry.fit_radius);
+      for (SceneObject& o : objects) o.world_from_object = world;
+    }
+    for (SceneObject& o : objects) {
+      o.front_material = entry.material.applied_to(o.front_material);
+      o.back_material = entry.back_material ? entry.back_material->applied_to(o.back_material)
+                                            : entry.material.applied_to(o.back_material);
+      if (entry.color_material) o.color_material = *entry.color_material;
+      if (entry.shading) o.shading = entry.shading;
+      if (entry.lighting) o.lighting = *entry.lighting;
+      scene.objects.push_back(std::move(o));
+    }
+  }
+
+  // Lights.
+  scene.lights = s.lights;
+  scene.lights.insert(scene.lights.end(), file_lights.begin(), file_lights.end());
+  if (s.ambient) {
+    scene.light_model.ambient = *s.ambient;
+  } else if (any_file_ambient) {
+    scene.light_model.ambient = glm::vec4(file_ambient, 1.0f);
+  }
+  if (!s.lights.empty() && !file_lights.empty())
+    out.lights_source = "given and from the files";
+  else if (!s.lights.empty())
+    out.lights_source = "given";
+  else if (!file_lights.empty())
+    out.lights_source = "from the files";
+  if (scene.lights.empty() && s.default_lights.value_or(true)) {
+    scene.lights = default_rig();
+    out.lights_source = "the default rig";
+  }
+  if (scene.lights.empty()) out.lights_source = "none";
+
+  // Camera.
+  out.bounds = bounding_sphere(scene.objects);
+  const float aspect = float(out.width) / float(out.height);
+  if (s.camera) {
+    out.view = *s.camera;
+    if (!s.camera_depth_given) fit_depth_range(out.view, out.bounds);
+    out.camera_source = "given";
+  } else if (file_camera && s.file_camera.value_or(true)) {
+    std::vector<std::string> notes;
+    const auto view = view_from_file_camera(*file_camera, aspect, out.bounds, out.auto_frame.fovy_degrees, notes);
+    for (const std::string& n : notes) out.warnings.push_back((several ? file_camera_owner + ": " : "") + n);
+    if (view) {
+      out.view = *view;
+      out.view_from_file = true;
+      out.camera_source = "camera '" + file_camera->name + "' of " + file_camera_owner;
+    }
+  }
+  if (out.camera_source.empty()) {
+    Expected<ViewPlacement> view = frame_objects(scene.objects, out.bounds, out.up, out.auto_frame, aspect);
+    if (!view) return view.status();
+    out.view = *view;
+    out.camera_source = "auto-framed";
+  }
+  scene.camera = to_camera(out.view, aspect);
+  return out;
+}
+
+Expected<Framebuffer> render_picture(AssembledScene& a, Renderer& renderer, Shading shading) {
+  Expected<Framebuffer> fb = Framebuffer::create(a.width, a.height);
+  if (!fb) return fb.status();
+  a.scene.shading = shading;
+  renderer.reset_stats();
+  if (Status st = renderer.render(a.scene, *fb); !st) return st;
+  if (drew_nothing(renderer) && a.view_from_file) {
+    a.warnings.push_back("the file's camera (" + a.camera_source + ") sees nothing; auto-framed instead");
+    Expected<ViewPlacement> view =
+        frame_objects(a.scene.objects, a.bounds, a.up, a.auto_frame, float(a.width) / float(a.height));
+    if (!view) return view.status();
+    a.view = *view;
+    a.view_from_file = false;
+    a.camera_source = "auto-framed";
+    a.scene.camera = to_camera(a.view, float(a.width) / float(a.height));
+    renderer.reset_stats();
+    if (Status st = renderer.render(a.scene, *fb); !st) return st;
+  }
+  if (drew_nothing(renderer))
+    return Status::error(a.camera_source == "given"
+                             ? "nothing is visible from the given camera"
+                             : "nothing is visible: every triangle is edge-on or smaller than a pixel's sample");
+  if (a.scene.background.a >= 1.0f) {
+    for (int y = 0; y < fb->height(); ++y) {
+      std::uint8_t* row = fb->row(y);
+      for (int x = 0; x < fb->width(); ++x) row[4 * x + 3] = 255;
+    }
+  }
+  return fb;
+}
+
+}  // namespace shade::io

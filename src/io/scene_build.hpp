@@ -1,0 +1,118 @@
+// Puts a picture together: the models of a SceneDescription (files through import_model, or
+// built-in shapes), their transforms and material overrides, the lights (given, from the files,
+// or the default rig), the camera (given, the first file camera, or auto-framed on the bounding
+// sphere) and the light model, into one shade::Scene; then renders it, falling back to
+// auto-framing when a file's camera sees nothing. Settings left unset take the defaults below.
+#pragma once
+
+#include "io/framing.hpp"
+#include "io/import.hpp"
+
+#include <shade/shade.hpp>
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shade::io {
+
+enum class ShadingChoice { Flat, Gouraud, Phong, All };
+// "flat", "gouraud" (or "smooth"), "phong", "all"; case-insensitive.
+std::optional<ShadingChoice> parse_shading_choice(std::string_view text);
+const char* to_string(ShadingChoice choice);
+
+// Replaces the fields it sets.
+struct MaterialOverride {
+  std::optional<glm::vec4> ambient, diffuse, specular, emission;
+  std::optional<float> shininess;
+  Material applied_to(Material m) const;
+  bool empty() const { return !ambient && !diffuse && !specular && !emission && !shininess; }
+};
+
+struct ModelEntry {
+  std::string file;                    // a model file, or
+  std::shared_ptr<const Mesh> shape;   // a built-in shape (scene files)
+  std::string label;                   // names the entry in messages (the file, "/models/2", ...)
+  glm::mat4 transform{1.0f};           // world_from_model, applied after `fit_radius`
+  // Moves the model's bounding sphere to the origin and scales it to this radius first.
+  std::optional<float> fit_radius;
+  MaterialOverride material;
+  std::optional<MaterialOverride> back_material;  // absent: the same as `material`
+  std::optional<ColorMaterial> color_material;
+  std::optional<Shading> shading;  // this model only (wins over the picture's)
+  std::optional<bool> lighting;
+  std::optional<float> crease_angle_degrees;
+  std::optional<bool> flat_normals;
+};
+
+// What a scene file or the command line says about the picture; unset fields keep the value of
+// the layer below (defaults <- scene file <- command line, see merged()).
+struct PictureSettings {
+  std::optional<int> width, height;
+  std::optional<ShadingChoice> shading;
+  std::optional<glm::vec4> background;
+  std::optional<glm::vec4> ambient;  // the light model's global ambient
+  std::optional<bool> local_viewer, two_sided, separate_specular;
+  std::optional<UpAxis> up;
+  std::optional<ViewPlacement> camera;  // an explicit camera
+  bool camera_depth_given = false;      // its near/far are the user's, not to be fitted
+  std::optional<AutoFrame> auto_frame;  // how to auto-frame
+  std::optional<bool> file_camera;      // use a model's camera when none is given
+  std::vector<Light> lights;            // lights added to the picture
+  std::optional<bool> file_lights;      // use the models' lights
+  std::optional<bool> default_lights;   // the default rig when there is no light at all
+  std::optional<float> light_intensity; // scales the models' lights
+  std::optional<bool> cull_back_faces;
+  std::optional<NormalMode> normal_mode;
+  std::optional<float> crease_angle_degrees;
+  std::optional<bool> flat_normals;
+};
+
+// `over` wins wherever it sets a field; its lights are added after `base`'s.
+PictureSettings merged(PictureSettings base, const PictureSettings& over);
+
+// The defaults: 800x600, Phong shading, background (0.22, 0.22, 0.25, 1), ambient (0.2, 0.2, 0.2,
+// 1), two-sided lighting on (open and inconsistently wound meshes are lit on the side seen), up
+// +Y, the file's camera and lights used, the default rig when unlit, crease angle 60 degrees.
+inline constexpr int kDefaultWidth = 800;
+inline constexpr int kDefaultHeight = 600;
+inline constexpr glm::vec4 kDefaultBackground{0.22f, 0.22f, 0.25f, 1.0f};
+
+struct SceneDescription {
+  std::vector<ModelEntry> models;
+  PictureSettings settings;
+};
+
+struct AssembledScene {
+  Scene scene;  // its camera is for width x height
+  int width = kDefaultWidth;
+  int height = kDefaultHeight;
+  ShadingChoice shading = ShadingChoice::Phong;
+  ViewPlacement view;
+  bool view_from_file = false;
+  std::string camera_source;  // for --verbose: "auto-framed", "camera 'X' of a.dae", "given"
+  std::string lights_source;  // "file", "given", "given and file", "default rig"
+  BoundingSphere bounds;
+  UpAxis up = UpAxis::PosY;
+  AutoFrame auto_frame;
+  ImportStats stats;                  // summed over the models
+  std::vector<std::string> warnings;  // each prefixed with the model's label
+  std::vector<std::string> notes;
+};
+
+// Imports every model (precheck included) and builds the scene. A model that fails fails the
+// picture: the message starts with that model's label.
+Expected<AssembledScene> assemble_scene(const SceneDescription& description, const ImportOptions& import_options = {});
+
+// Renders one shading model into a new framebuffer of the scene's size. When the scene's
+// camera came from a file and no triangle reached the screen, warns, auto-frames and renders
+// again; when nothing is visible even so, fails. With an opaque background the image's alpha
+// is 255 everywhere (shade does not blend, so a translucent material's alpha would only make
+// holes in the PNG); with a translucent background the alpha channel is kept.
+Expected<Framebuffer> render_picture(AssembledScene& scene, Renderer& renderer, Shading shading);
+
+}  // namespace shade::io
