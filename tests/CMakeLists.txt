@@ -25,3 +25,8 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt AND TARGET shadegl)
   add_subdirectory(conformance)
 endif()
+
+# Import, mapping, scene-file and `shade render` bad-input tests (issue 5), label io.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt AND TARGET shade_io)
+  add_subdirectory(io)
+endif()
