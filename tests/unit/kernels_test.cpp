@@ -1,0 +1,184 @@
+// The SIMD kernels against their scalar references, for every instruction set this CPU runs:
+// light_points against lighting/light_surface (colour within 1e-4, far below 1/255), and
+// raster_triangle against the scalar tiled rasterizer (coverage, depth and colour identical).
+#include "core/arena.hpp"
+#include "framebuffer/framebuffer_view.hpp"
+#include "kernels/kernels.hpp"
+#include "lighting/lighting.hpp"
+#include "raster/raster.hpp"
+#include "setup/setup.hpp"
+#include "vertex/vertex.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace {
+
+using namespace shade;
+using namespace shade::detail;
+
+std::vector<const Kernels*> available() {
+  std::vector<const Kernels*> out;
+  for (const char* isa : {"baseline", "avx2", "avx512"})
+    if (const Kernels* k = kernels_for(isa)) out.push_back(k);
+  return out;
+}
+
+TEST(Kernels, BaselineIsAlwaysBuiltAndChosenTableRuns) {
+  ASSERT_NE(kernels_for("baseline"), nullptr);
+  EXPECT_EQ(kernels_for("sse9"), nullptr);
+  const Kernels& k = kernels();
+  EXPECT_NE(k.light_points, nullptr);
+  EXPECT_NE(k.raster_triangle, nullptr);
+}
+
+// Random lights of every kind (directional, positional, spot, attenuated, directional spot).
+std::vector<Light> random_lights(std::mt19937& rng, int count) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
+  std::vector<Light> lights;
+  for (int i = 0; i < count; ++i) {
+    Light l;
+    const int kind = i % 4;
+    l.position = kind == 0 ? glm::vec4(u(rng), u(rng), 1.0f, 0.0f) : glm::vec4(3 * u(rng), 3 * u(rng), 2 + c01(rng), 1.0f);
+    l.ambient = glm::vec4(0.2f * c01(rng), 0.2f * c01(rng), 0.2f * c01(rng), 1.0f);
+    l.diffuse = glm::vec4(c01(rng), c01(rng), c01(rng), 1.0f);
+    l.specular = glm::vec4(c01(rng), c01(rng), c01(rng), 1.0f);
+    if (kind == 2 || (kind == 0 && i % 8 == 4)) {
+      l.spot_direction = {u(rng), u(rng), -1.0f};
+      l.spot_cutoff = 20.0f + 60.0f * c01(rng);
+      l.spot_exponent = 30.0f * c01(rng);
+    }
+    if (kind == 3) {
+      l.constant_attenuation = 0.5f;
+      l.linear_attenuation = 0.3f * c01(rng);
+      l.quadratic_attenuation = 0.1f * c01(rng);
+    }
+    lights.push_back(l);
+  }
+  return lights;
+}
+
+TEST(Kernels, LightPointsMatchesTheScalarEquation) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
+  for (const Kernels* k : available()) {
+    for (int variant = 0; variant < 8; ++variant) {
+      const bool local_viewer = variant & 1, separate = variant & 2, back = variant & 4;
+      const std::vector<Light> lights = random_lights(rng, 1 + variant);
+      std::vector<EyeLight> eye;
+      for (const Light& l : lights) eye.push_back(prepare_light(l, local_viewer));
+      LightingSetup setup;
+      setup.lights = eye;
+      setup.local_viewer = local_viewer;
+      setup.separate_specular = separate;
+      std::vector<KernelLight> kl(eye.size());
+      const KernelLighting klight = kernel_lighting(setup, kl.data());
+
+      constexpr int n = 77;  // not a multiple of any lane count
+      std::vector<float> soa(std::size_t(padded(n)) * (6 + kMaterialFloats + 4), 0.0f);
+      auto column = [&](int c) { return soa.data() + std::size_t(c) * std::size_t(padded(n)); };
+      std::vector<SurfaceMaterial> mats(n);
+      std::vector<glm::vec3> pos(n), nrm(n);
+      for (int i = 0; i < n; ++i) {
+        pos[std::size_t(i)] = {u(rng), u(rng), -2.0f + u(rng)};
+        nrm[std::size_t(i)] = glm::vec3(u(rng), u(rng), c01(rng));  // unnormalized: the kernel normalizes
+        SurfaceMaterial& m = mats[std::size_t(i)];
+        m.ambient = {c01(rng), c01(rng), c01(rng)};
+        m.diffuse = {c01(rng), c01(rng), c01(rng)};
+        m.specular = {c01(rng), c01(rng), c01(rng)};
+        m.emission = {0.1f * c01(rng), 0.0f, 0.0f};
+        m.alpha = c01(rng);
+        m.shininess = i % 5 == 0 ? 0.0f : 128.0f * c01(rng);
+        for (int c = 0; c < 3; ++c) {
+          column(c)[i] = pos[std::size_t(i)][c];
+          column(3 + c)[i] = nrm[std::size_t(i)][c];
+        }
+        float packed[kMaterialFloats];
+        pack_material(m, packed);
+        for (int c = 0; c < kMaterialFloats; ++c) column(6 + c)[i] = packed[c];
+      }
+      KernelSurface s;
+      for (int c = 0; c < 3; ++c) {
+        s.position[c] = column(c);
+        s.normal[c] = column(3 + c);
+      }
+      for (int c = 0; c < kMaterialFloats; ++c) s.material[c] = column(6 + c);
+      s.material_stride = 1;
+      s.normal_sign = back ? -1.0f : 1.0f;
+      s.normalize_normals = 1;
+      const int out0 = 6 + kMaterialFloats;
+      const KernelOutput o{{column(out0), column(out0 + 1), column(out0 + 2), column(out0 + 3)}};
+      k->light_points(klight, s, n, o);
+      for (int i = 0; i < n; ++i) {
+        const glm::vec3 nn = glm::normalize(nrm[std::size_t(i)]) * (back ? -1.0f : 1.0f);
+        const glm::vec4 want = light_surface(setup, mats[std::size_t(i)], pos[std::size_t(i)], nn);
+        for (int c = 0; c < 4; ++c)
+          ASSERT_NEAR(column(out0 + c)[i], want[c], 1e-4f) << k->isa << " variant " << variant << " point " << i << " channel " << c;
+      }
+    }
+  }
+}
+
+// Raster: random triangles through raster_triangle (each ISA) and through the scalar tiled
+// loop, into separate framebuffers; every byte of colour and every depth bit must agree.
+TEST(Kernels, RasterTriangleMatchesTheScalarTiledPath) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-0.2f, 1.2f), z(-1.0f, 1.0f), c01(0.0f, 1.0f);
+  const int W = 150, H = 97;  // not multiples of the tile or of any lane count
+  for (const Kernels* k : available()) {
+    for (int mode = 0; mode < 3; ++mode) {
+      const CompareFunc func = mode == 2 ? CompareFunc::LessEqual : CompareFunc::Less;
+      DrawState st;
+      st.shading = mode == 0 ? Shading::Flat : Shading::Gouraud;
+      st.layout.count = 4;
+      st.layout.front_color = 0;
+      st.raster_rect = {0, 0, W, H};
+      st.vw = float(W);
+      st.vh = float(H);
+      st.depth_func = func;
+      st.color_write_mask = mode == 2 ? 0x00ffff00u : 0xffffffffu;
+      st.raster = {mode == 0 ? kRasterFlat : kRasterGouraud, 1, 1, std::int32_t(func), st.color_write_mask, 0.0f, 1.0f};
+      FrameArena arena;
+      std::vector<std::uint8_t> color_a(std::size_t(W * H * 4), 0), color_b(color_a);
+      std::vector<float> depth_a(std::size_t(W * H), 1.0f), depth_b(depth_a);
+      const FramebufferView fa{color_a.data(), W * 4, depth_a.data(), W, H};
+      const KernelTarget kt{color_b.data(), W * 4, depth_b.data(), W};
+      std::vector<std::int32_t> winners(64 * 64, 0);
+      std::uint64_t culled = 0;
+      for (int tri = 0; tri < 300; ++tri) {
+        float v[3][8];
+        const float scale = tri % 3 == 0 ? 0.05f : 1.0f;  // many small triangles too
+        const float ox = u(rng), oy = u(rng);
+        for (auto& vert : v) {
+          vert[0] = (ox + scale * (u(rng) - 0.5f)) * 2 - 1;
+          vert[1] = (oy + scale * (u(rng) - 0.5f)) * 2 - 1;
+          vert[2] = z(rng);
+          vert[3] = 0.5f + c01(rng);
+          for (int c = 0; c < 4; ++c) vert[4 + c] = c01(rng);
+          vert[0] *= vert[3];
+          vert[1] *= vert[3];
+          vert[2] *= vert[3];
+        }
+        const TriangleSetup* t = setup_triangle(arena, st, v[0], v[1], v[2], v[2], culled);
+        if (!t) continue;
+        for (int ty = 0; ty < H; ty += 64)
+          for (int tx = 0; tx < W; tx += 64) {
+            const Rect tile{tx, ty, std::min(64, W - tx), std::min(64, H - ty)};
+            raster_tile(*t, tile, fa);
+            const KernelTile ktile{tile.x, tile.y, tile.width, tile.height, winners.data()};
+            k->raster_triangle(*t, st.raster, ktile, kt, 0);
+          }
+      }
+      ASSERT_EQ(0, std::memcmp(color_a.data(), color_b.data(), color_a.size())) << k->isa << " mode " << mode;
+      ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), depth_a.size() * sizeof(float))) << k->isa << " mode " << mode;
+      // Something was drawn.
+      EXPECT_NE(std::count(depth_a.begin(), depth_a.end(), 1.0f), std::ptrdiff_t(depth_a.size()));
+    }
+  }
+}
+
+}  // namespace
