@@ -175,7 +175,9 @@ public:
 
 private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  // Shared so that a Renderer holding queued work can tell when the storage is gone.
+  std::shared_ptr<Impl> impl_;
+  friend struct FramebufferAccess;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 #include "clip/clip.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace shade::detail {
@@ -27,6 +28,19 @@ ClipPlanes make_clip_planes(float vx, float vy, float vw, float vh, int fb_w, in
 static inline float distance(const ClipPlanes& cp, int i, const float* v) {
   const glm::vec4& p = cp.p[i];
   return p.x * v[0] + p.y * v[1] + p.z * v[2] + p.w * v[3] + cp.d[i];
+}
+
+// Moves a cut point exactly onto its plane by solving the plane for the coordinate it bounds
+// (near, far: z; sides: x or y; w > 0: w). From vertices at 1e30 the interpolated position of
+// a cut near the screen is lost to cancellation (t and the varyings stay accurate); this puts
+// it back, so that e.g. a triangle covering the screen from 1e30 clips to the guard band.
+static inline void place_on_plane(const ClipPlanes& cp, int i, float* v) {
+  const int axis = i < 2 ? 2 : i < 4 ? 0 : i < 6 ? 1 : 3;
+  if (cp.p[i][axis] == 0.0f) return;
+  float rest = cp.d[i];
+  for (int k = 0; k < 4; ++k)
+    if (k != axis) rest += cp.p[i][k] * v[k];
+  v[axis] = -rest / cp.p[i][axis];
 }
 
 std::uint32_t outcode(const ClipPlanes& cp, const float* v) {
@@ -70,13 +84,29 @@ int clip_triangle(const ClipPlanes& cp, std::uint32_t mask, const float* a, cons
         const float dt = in_i ? dist[j] : dist[i];
         const float t = df / (df - dt);
         float* v = o + m * stride;
-        for (int k = 0; k < stride; ++k) v[k] = from[k] + t * (to[k] - from[k]);
+        if (t <= 0.5f) {
+          for (int k = 0; k < stride; ++k) v[k] = from[k] + t * (to[k] - from[k]);
+        } else {
+          // Step from the nearer end: 1 - t computed directly keeps a cut next to the outside
+          // vertex (e.g. one at the clip-space origin) on the edge instead of rounding onto it.
+          const float s = dt / (dt - df);
+          for (int k = 0; k < stride; ++k) v[k] = to[k] + s * (from[k] - to[k]);
+        }
+        place_on_plane(cp, plane, v);
         ++m;
       }
     }
     n = m;
     cur ^= 1;
     if (n < 3) return 0;
+  }
+  // Cancellation in a cut (vertices of very different magnitude, or near FLT_MAX) can still
+  // leave w <= 0 or a non-finite position; such a polygon is dropped, never divided by.
+  for (int i = 0; i < n; ++i) {
+    const float* v = buf[cur] + i * stride;
+    if (!(v[3] > 0.0f) || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
+        !std::isfinite(v[3]))
+      return 0;
   }
   std::memcpy(out, buf[cur], bytes * static_cast<std::size_t>(n));
   return n;

@@ -46,7 +46,7 @@ Framebuffer::~Framebuffer() = default;
 Expected<Framebuffer> Framebuffer::create(int width, int height) {
   if (Status s = check_size(width, height); !s) return s;
   Framebuffer fb;
-  fb.impl_ = std::make_unique<Impl>();
+  fb.impl_ = std::make_shared<Impl>();
   Impl& m = *fb.impl_;
   const std::size_t pixels = std::size_t(width) * std::size_t(height);
   try {
@@ -75,7 +75,7 @@ Expected<Framebuffer> Framebuffer::wrap(std::uint8_t* rgba, int width, int heigh
     return Status::error("row length " + std::to_string(row_length) + " is less than the width " +
                          std::to_string(width));
   Framebuffer fb;
-  fb.impl_ = std::make_unique<Impl>();
+  fb.impl_ = std::make_shared<Impl>();
   Impl& m = *fb.impl_;
   try {
     m.depth.assign(std::size_t(width) * std::size_t(height), 1.0f);
@@ -164,7 +164,13 @@ Expected<std::vector<std::uint8_t>> Framebuffer::encode_png() const {
   return detail::encode_png(impl_->width, impl_->height, to_rgba_top_down());
 }
 
+struct FramebufferAccess {
+  static std::shared_ptr<void> storage(const Framebuffer& fb) { return fb.impl_; }
+};
+
 namespace detail {
+std::shared_ptr<void> storage_of(const Framebuffer& fb) { return FramebufferAccess::storage(fb); }
+
 FramebufferView view_of(Framebuffer& fb) {
   return fb.width() > 0 ? FramebufferView{fb.row(0), fb.height() > 1 ? fb.row(1) - fb.row(0) : 0,
                                           fb.depth_row(0), fb.width(), fb.height()}

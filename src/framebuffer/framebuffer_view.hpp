@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 namespace shade::detail {
 
@@ -20,5 +21,8 @@ struct FramebufferView {
 };
 
 FramebufferView view_of(Framebuffer& fb);
+// The storage behind a framebuffer (shared with it): a renderer keeps a weak reference so that
+// work queued for a framebuffer destroyed before finish() is dropped instead of written.
+std::shared_ptr<void> storage_of(const Framebuffer& fb);
 
 }  // namespace shade::detail

@@ -110,10 +110,32 @@ bool check_draw(Context& c, GLenum mode, GLsizei count, const char* where) {
   return true;
 }
 
+// glDrawArrays and glDrawElements leave the current colour, normal and texture coordinates
+// as they were (GL 2.1 section 2.8 leaves them undefined; Mesa keeps them), and with them the
+// material that colour material tracked.
+struct CurrentAttributes {
+  explicit CurrentAttributes(const Context& c)
+      : color(c.current_color), normal(c.current_normal), texcoord(c.current_texcoord),
+        front(c.front_material), back(c.back_material) {}
+  void restore(Context& c) const {
+    c.current_color = color;
+    c.current_normal = normal;
+    c.current_texcoord = texcoord;
+    c.front_material = front;
+    c.back_material = back;
+  }
+  glm::vec4 color;
+  glm::vec3 normal;
+  glm::vec4 texcoord;
+  shade::Material front, back;
+};
+
 void draw_elements_now(Context& c, GLenum mode, const std::vector<Element>& elements) {
+  const CurrentAttributes saved(c);
   immediate_begin(c, mode);
   for (const Element& e : elements) emit(c, e);
   immediate_end(c);
+  saved.restore(c);
 }
 
 // While compiling: records `elements` drawn with `mode`, or the error the call makes.
@@ -236,9 +258,11 @@ GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     if (!c->compile_and_execute) return;
   }
   if (!check_draw(*c, mode, count, "glDrawArrays") || !usable(c->vertex_array)) return;
+  const CurrentAttributes saved(*c);
   immediate_begin(*c, mode);
   for (GLsizei k = 0; k < count; ++k) emit_index(*c, first + k);
   immediate_end(*c);
+  saved.restore(*c);
 }
 
 GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
@@ -263,9 +287,11 @@ GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, co
   if (!check_draw(*c, mode, count, "glDrawElements")) return;
   if (!type_ok) return set_error(*c, GL_INVALID_ENUM, "glDrawElements");
   if (indices == nullptr || !usable(c->vertex_array)) return;
+  const CurrentAttributes saved(*c);
   immediate_begin(*c, mode);
   for (GLsizei k = 0; k < count; ++k) emit_index(*c, GLint(read_index(type, indices, k)));
   immediate_end(*c);
+  saved.restore(*c);
 }
 
 GLAPI void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {

@@ -339,15 +339,20 @@ private:
   bool instances_warned_ = false;
 };
 
-std::string no_triangles_message(const ImportStats& stats, unsigned meshes) {
+std::string no_triangles_message(const aiScene& scene, const ImportStats& stats) {
   std::string detail;
   if (stats.lines > 0 || stats.points > 0) {
     detail = " (it has " + std::to_string(stats.lines) + " lines and " + std::to_string(stats.points) +
              " points; shade draws triangles only so far)";
   } else if (stats.dropped_nonfinite + stats.dropped_degenerate + stats.dropped_out_of_range > 0) {
     detail = " (every triangle has a NaN/infinite vertex, zero area or a bad index)";
-  } else if (meshes == 0) {
+  } else if (scene.mNumMeshes == 0 && (scene.mNumLights > 0 || scene.mNumCameras > 0)) {
+    detail = " (it holds only " + std::to_string(scene.mNumLights) + " lights and " +
+             std::to_string(scene.mNumCameras) + " cameras)";
+  } else if (scene.mNumMeshes == 0) {
     detail = " (no meshes)";
+  } else {
+    detail = " (its meshes are not used by its node graph)";
   }
   return "has no triangles to draw" + detail;
 }
@@ -397,7 +402,8 @@ Expected<ImportedModel> import_model(const std::string& path, const ImportOption
       model.notes.push_back("the file has no node graph; its meshes are drawn untransformed");
       builder.add_all_meshes_untransformed();
     }
-    if (model.objects.empty()) return Status::error(no_triangles_message(model.stats, scene->mNumMeshes));
+    if (model.objects.empty() && options.require_triangles)
+      return Status::error(no_triangles_message(*scene, model.stats));
     builder.build_lights();
     builder.build_cameras();
   } catch (const std::bad_alloc&) {

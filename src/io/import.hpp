@@ -26,6 +26,8 @@ struct ImportOptions {
   bool texture_colors = true;
   // Scales the colours of the file's lights.
   float light_intensity = 1.0f;
+  // Fail when the file has no triangle to draw. Off, a file of lights or cameras only imports.
+  bool require_triangles = true;
 };
 
 struct ImportStats {

@@ -14,6 +14,20 @@
 
 namespace shade::io {
 
+namespace {
+
+// The reason for a rejected size, built by appending (GCC 12 at -O3 warns falsely, -Wrestrict,
+// about operator+ chains on a string made from a string_view).
+std::string reason(std::string_view text, const char* what) {
+  std::string s = "'";
+  s.append(text);
+  s.append("' ");
+  s.append(what);
+  return s;
+}
+
+}  // namespace
+
 std::optional<std::uint64_t> parse_byte_size(std::string_view text, std::string& why) {
   std::string s;
   for (char c : text) s.push_back(char(std::tolower(static_cast<unsigned char>(c))));
@@ -31,16 +45,16 @@ std::optional<std::uint64_t> parse_byte_size(std::string_view text, std::string&
   if (unit == "g" || unit == "gb" || unit == "gib") shift = 30.0;
   if (unit == "t" || unit == "tb" || unit == "tib") shift = 40.0;
   if (!valid_number || shift < 0.0) {
-    why = "'" + std::string(text) + "' is not a size (e.g. 512M, 8G, or none)";
+    why = reason(text, "is not a size (e.g. 512M, 8G, or none)");
     return std::nullopt;
   }
   const double bytes = std::strtod(number.c_str(), nullptr) * std::exp2(shift);
   if (!std::isfinite(bytes) || bytes >= 18e18) {
-    why = "'" + std::string(text) + "' is too large";
+    why = reason(text, "is too large");
     return std::nullopt;
   }
   if (bytes < 1.0) {
-    why = "'" + std::string(text) + "' is less than a byte";
+    why = reason(text, "is less than a byte");
     return std::nullopt;
   }
   return std::uint64_t(bytes);

@@ -132,7 +132,9 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
   scene.light_model.separate_specular = s.separate_specular.value_or(false);
   scene.cull_back_faces = s.cull_back_faces.value_or(false);
   scene.normal_mode = s.normal_mode.value_or(NormalMode::Normalize);
-  scene.shading = out.shading == ShadingChoice::All ? Shading::Phong : static_cast<Shading>(out.shading);
+  scene.shading = out.shading == ShadingChoice::Flat      ? Shading::Flat
+                  : out.shading == ShadingChoice::Gouraud ? Shading::Gouraud
+                                                          : Shading::Phong;
 
   const bool use_file_lights = s.file_lights.value_or(true);
   std::vector<Light> file_lights;
@@ -155,6 +157,7 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
           entry.crease_angle_degrees.value_or(s.crease_angle_degrees.value_or(options.mesh.crease_angle_degrees));
       options.mesh.flat_normals = entry.flat_normals.value_or(s.flat_normals.value_or(options.mesh.flat_normals));
       options.light_intensity = s.light_intensity.value_or(options.light_intensity);
+      options.require_triangles = !entry.geometry_optional;
       Expected<ImportedModel> model = import_model(entry.file, options);
       if (!model) return Status::error(entry.label + ": " + model.message());
       objects = std::move(model->objects);
@@ -202,6 +205,8 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
       scene.objects.push_back(std::move(o));
     }
   }
+
+  if (scene.objects.empty()) return Status::error("the scene has no triangles to draw (its models hold none)");
 
   // Lights.
   scene.lights = s.lights;

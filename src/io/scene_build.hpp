@@ -47,6 +47,9 @@ struct ModelEntry {
   std::optional<bool> lighting;
   std::optional<float> crease_angle_degrees;
   std::optional<bool> flat_normals;
+  // A file without triangles is allowed (it may hold only lights or a camera); the picture as a
+  // whole still needs some. Scene files set this; a model on the command line does not.
+  bool geometry_optional = false;
 };
 
 // What a scene file or the command line says about the picture; unset fields keep the value of

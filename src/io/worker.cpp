@@ -110,6 +110,7 @@ WorkerResult run_in_worker(const WorkerJob& job, const WorkerLimits& limits, con
     run_child(job, limits, fds[1]);
   }
   ::close(fds[1]);
+  result.pid = int(pid);
 
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t baseline = resident_bytes(pid);

@@ -41,6 +41,7 @@ struct WorkerResult {
   int exit_code = 0;
   int signal = 0;
   std::uint64_t peak_growth_bytes = 0;  // resident size above the child's size at its start
+  int pid = 0;                          // the child's process id (names its temporary files)
   std::string error;
 };
 

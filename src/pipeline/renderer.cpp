@@ -114,7 +114,11 @@ struct Renderer::Impl {
   int threads;
   ThreadPool pool;
   FrameArena arena;
-  Framebuffer* target = nullptr;
+  // The framebuffer queued work writes to: its storage (weakly, it may be destroyed first) and
+  // its view. Framebuffer objects may move; their storage does not.
+  std::weak_ptr<void> target_storage;
+  const void* target_id = nullptr;
+  FramebufferView target_view;
   std::vector<const SetupHeader*> in_order;  // reference back end
   TileBins bins;
   RenderStats stats;
@@ -136,8 +140,16 @@ struct Renderer::Impl {
   }
 
   void flush() {
-    if (!target) return;
-    const FramebufferView fb = view_of(*target);
+    const std::shared_ptr<void> alive = target_storage.lock();
+    if (!alive) {
+      // Nothing to write into: drop what was queued.
+      in_order.clear();
+      bins.clear();
+      arena.reset();
+      for (auto& a : worker_arenas) a->reset();
+      return;
+    }
+    const FramebufferView fb = target_view;
     if (backend == Backend::Reference) {
       for (const SetupHeader* t : in_order) raster_primitive_reference(*t, fb);
       in_order.clear();
@@ -152,9 +164,14 @@ struct Renderer::Impl {
   }
 
   void bind(Framebuffer& fb) {
-    if (target == &fb && bound_width == fb.width() && bound_height == fb.height()) return;
+    const std::shared_ptr<void> storage = storage_of(fb);
+    if (target_id == storage.get() && !target_storage.expired() && bound_width == fb.width() &&
+        bound_height == fb.height())
+      return;
     flush();
-    target = &fb;
+    target_storage = storage;
+    target_id = storage.get();
+    target_view = view_of(fb);
     bound_width = fb.width();
     bound_height = fb.height();
     bins.resize(fb.width(), fb.height());

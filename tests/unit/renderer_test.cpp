@@ -1,0 +1,173 @@
+// The Renderer's API contract: errors as values that name what is wrong, draws landing in
+// order across framebuffers, queued work surviving a moved framebuffer and dropped (not
+// written) for a destroyed one, and the statistics.
+#include <shade/shade.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using namespace shade;
+
+// A unit quad in the z = 0 plane, drawn unlit in white over an identity projection: it covers
+// the middle half of the framebuffer ([-0.5, 0.5] in NDC).
+struct Quad {
+  std::vector<glm::vec3> positions{{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+  std::vector<std::uint32_t> indices{0, 1, 2, 0, 2, 3};
+  DrawCall call() const {
+    DrawCall c;
+    c.positions3 = positions;
+    c.indices = indices;
+    c.lighting = false;
+    return c;
+  }
+};
+
+TEST(Renderer, RejectsBadDrawsWithAMessageNamingTheProblem) {
+  auto fb = Framebuffer::create(8, 8);
+  auto r = Renderer::create({1});
+  ASSERT_TRUE(r);
+  Quad q;
+  std::vector<glm::vec3> two_normals(2);
+  DrawCall c = q.call();
+  c.normals = two_normals;
+  Status s = r->draw(*fb, c);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("normals"), std::string::npos) << s.message();
+
+  std::vector<std::uint32_t> bad{0, 1, 9};
+  c = q.call();
+  c.indices = bad;
+  s = r->draw(*fb, c);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("index 9"), std::string::npos) << s.message();
+
+  std::vector<std::uint32_t> partial{0, 1};
+  c = q.call();
+  c.indices = partial;
+  EXPECT_FALSE(r->draw(*fb, c));
+
+  c = q.call();
+  c.eye_from_object[1][2] = std::numeric_limits<float>::quiet_NaN();
+  s = r->draw(*fb, c);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("eye_from_object"), std::string::npos) << s.message();
+
+  c = q.call();
+  c.clip_from_eye[3][3] = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(r->draw(*fb, c));
+
+  c = q.call();
+  c.viewport = {0, 0, -4, 4};
+  EXPECT_FALSE(r->draw(*fb, c));
+
+  Light l;
+  l.spot_cutoff = 95.0f;
+  std::vector<Light> lights{l};
+  c = q.call();
+  c.lights = lights;
+  s = r->draw(*fb, c);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("light 0"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("cutoff"), std::string::npos) << s.message();
+
+  c = q.call();
+  c.front_material.shininess = 200.0f;
+  s = r->draw(*fb, c);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("shininess"), std::string::npos) << s.message();
+
+  Framebuffer empty;
+  EXPECT_FALSE(r->draw(empty, q.call()));
+  // Nothing of the rejected draws reached the pixels.
+  r->finish();
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(fb->pixel(x, y)[0], 0);
+}
+
+TEST(Renderer, RejectsBadOptions) {
+  EXPECT_FALSE(Renderer::create({-1}));
+  EXPECT_FALSE(Renderer::create({1000}));
+  auto r = Renderer::create({3, Backend::Tiled});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->threads(), 3);
+  EXPECT_EQ(r->backend(), Backend::Tiled);
+  auto ref = Renderer::create({4, Backend::Reference});
+  EXPECT_EQ(ref->threads(), 1);  // the reference back end runs on the calling thread
+}
+
+TEST(Renderer, DrawsLandInOrderAcrossFramebuffers) {
+  for (Backend b : {Backend::Reference, Backend::Tiled}) {
+    auto fa = Framebuffer::create(8, 8);
+    auto fb = Framebuffer::create(8, 8);
+    auto r = Renderer::create({2, b});
+    Quad q;
+    DrawCall c = q.call();
+    c.depth_test = false;
+    c.color = {1, 0, 0, 1};
+    ASSERT_TRUE(r->draw(*fa, c));
+    c.color = {0, 1, 0, 1};
+    ASSERT_TRUE(r->draw(*fb, c));  // switching target writes fa's queued work first
+    c.color = {0, 0, 1, 1};
+    ASSERT_TRUE(r->draw(*fa, c));
+    r->finish();
+    EXPECT_EQ(fa->pixel(4, 4), (std::array<std::uint8_t, 4>{0, 0, 255, 255}));
+    EXPECT_EQ(fb->pixel(4, 4), (std::array<std::uint8_t, 4>{0, 255, 0, 255}));
+    EXPECT_EQ(fa->pixel(0, 0), (std::array<std::uint8_t, 4>{0, 0, 0, 0}));
+  }
+}
+
+TEST(Renderer, QueuedWorkFollowsAMovedFramebufferAndIsDroppedForADestroyedOne) {
+  auto r = Renderer::create({2});
+  Quad q;
+  {
+    auto fb = Framebuffer::create(8, 8);
+    ASSERT_TRUE(r->draw(*fb, q.call()));
+    Framebuffer moved = std::move(*fb);
+    r->finish();
+    EXPECT_EQ(moved.pixel(4, 4)[0], 255);
+  }
+  {
+    auto doomed = Framebuffer::create(16, 16);
+    ASSERT_TRUE(r->draw(*doomed, q.call()));
+  }  // destroyed with work queued: must not be written (AddressSanitizer would see it)
+  auto next = Framebuffer::create(8, 8);
+  ASSERT_TRUE(r->draw(*next, q.call()));
+  r->finish();
+  EXPECT_EQ(next->pixel(4, 4)[0], 255);
+}
+
+TEST(Renderer, StatisticsCountWhatHappened) {
+  auto fb = Framebuffer::create(16, 16);
+  auto r = Renderer::create({1});
+  Quad q;
+  DrawCall c = q.call();
+  ASSERT_TRUE(r->draw(*fb, c));
+  // The same quad seen from behind, with culling: both triangles culled.
+  c.cull = true;
+  c.eye_from_object = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, -1, 0), glm::vec4(0, 0, 0, 1));
+  ASSERT_TRUE(r->draw(*fb, c));
+  // A triangle with a NaN vertex is dropped; one crossing the near plane is clipped.
+  std::vector<glm::vec4> odd{{0, 0, 0, 1}, {0.5f, 0, 0, 1}, {0, std::nanf(""), 0, 1},
+                             {-0.5f, -0.5f, -3, 1}, {0.5f, -0.5f, 0, 1}, {0, 0.5f, 0, 1}};
+  DrawCall d;
+  d.positions = odd;
+  d.lighting = false;
+  ASSERT_TRUE(r->draw(*fb, d));
+  r->finish();
+  const RenderStats& s = r->stats();
+  EXPECT_EQ(s.triangles_in, 6u);
+  EXPECT_EQ(s.triangles_culled, 2u);
+  EXPECT_EQ(s.triangles_dropped, 1u);
+  EXPECT_EQ(s.triangles_clipped, 1u);
+  // The front quad gives two; cutting one corner off the clipped triangle leaves a
+  // quadrilateral, two more.
+  EXPECT_EQ(s.triangles_drawn, 4u);
+  r->reset_stats();
+  EXPECT_EQ(r->stats().triangles_in, 0u);
+}
+
+}  // namespace
