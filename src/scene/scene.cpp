@@ -43,8 +43,12 @@ Status validate(const Light& l) {
     return Status::error("spot exponent " + num(l.spot_exponent) + " is outside [0, 128]");
   if (!((l.spot_cutoff >= 0.0f && l.spot_cutoff <= 90.0f) || l.spot_cutoff == 180.0f))
     return Status::error("spot cutoff " + num(l.spot_cutoff) + " is outside [0, 90] and not 180");
-  if (!(l.constant_attenuation >= 0.0f) || !(l.linear_attenuation >= 0.0f) || !(l.quadratic_attenuation >= 0.0f))
-    return Status::error("an attenuation constant is negative or NaN");
+  if (!(l.constant_attenuation >= 0.0f))
+    return Status::error("constant attenuation " + num(l.constant_attenuation) + " is negative or NaN");
+  if (!(l.linear_attenuation >= 0.0f))
+    return Status::error("linear attenuation " + num(l.linear_attenuation) + " is negative or NaN");
+  if (!(l.quadratic_attenuation >= 0.0f))
+    return Status::error("quadratic attenuation " + num(l.quadratic_attenuation) + " is negative or NaN");
   if (!std::isfinite(l.constant_attenuation) || !std::isfinite(l.linear_attenuation) ||
       !std::isfinite(l.quadratic_attenuation))
     return Status::error("an attenuation constant is infinite");
