@@ -281,7 +281,7 @@ struct Scene {
 
 // ---------------------------------------------------------------------------------------------
 struct RendererOptions {
-  int threads = 0;                  // 0: one per hardware thread; 1: the calling thread only
+  int threads = 0;  // 0: SHADE_THREADS if set, else one per hardware thread; 1: the calling thread only
   Backend backend = Backend::Auto;  // SHADE_BACKEND=reference|tiled overrides Auto
 };
 

@@ -101,10 +101,20 @@ Status validate_call(const Framebuffer& fb, const DrawCall& c) {
 
 }  // namespace
 
+// threads 0: SHADE_THREADS when set to a number in [1, 256], else one per hardware thread.
+static int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  if (const char* env = std::getenv("SHADE_THREADS")) {
+    const int n = std::atoi(env);
+    if (n >= 1 && n <= 256) return n;
+  }
+  return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& o)
       : backend(resolve_backend(o.backend)),
-        threads(o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency())),
+        threads(resolve_threads(o.threads)),
         pool(backend == Backend::Reference ? 1 : threads) {
     for (int i = 1; i < pool.size(); ++i) worker_arenas.push_back(std::make_unique<FrameArena>());
     for (int i = 0; i < pool.size(); ++i) tile_scratch.push_back(std::make_unique<TileScratch>());
