@@ -22,6 +22,14 @@ foreach(kind unit analytic property golden)
   endif()
 endforeach()
 
+# The golden tests render the demo scene (apps/shade's shade_demo library); the CLI tests in
+# unit/ run bin/shade.
+if(NOT TARGET shade_cli)
+  message(FATAL_ERROR "the tests need the command-line tool: configure with SHADE_BUILD_APPS=ON")
+endif()
+target_link_libraries(shade_golden_tests PRIVATE shade_demo)
+add_dependencies(shade_unit_tests shade_cli)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt AND TARGET shadegl)
   add_subdirectory(conformance)
 endif()

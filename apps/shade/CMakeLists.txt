@@ -1,5 +1,26 @@
+# The `shade` command-line tool (target shade_cli, installed as <build>/bin/shade) and
+# shade_demo, the built-in demo scene and its panel/label drawing, a library so that the golden
+# tests render exactly what `shade demo` writes.
+
+# CLI11 is header-only (Debian libcli11-dev): its CMake package when present, else the header.
+find_package(CLI11 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 SYSTEM INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+
+set(SHADE_DEMO_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/demo_scene.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/label.cpp)
+add_library(shade_demo STATIC ${SHADE_DEMO_SOURCES})
+target_include_directories(shade_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(shade_demo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(shade_demo PUBLIC shade PRIVATE shade_warnings)
+
+# Every other .cpp here is part of the tool: main.cpp and one <name>_command.cpp per command.
 file(GLOB SHADE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM SHADE_APP_SOURCES ${SHADE_DEMO_SOURCES})
 add_executable(shade_cli ${SHADE_APP_SOURCES})
 set_target_properties(shade_cli PROPERTIES OUTPUT_NAME shade RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_include_directories(shade_cli PRIVATE ${PROJECT_SOURCE_DIR}/src ${STB_INCLUDE_DIR})
-target_link_libraries(shade_cli PRIVATE shade shade_warnings)
+target_link_libraries(shade_cli PRIVATE shade_demo CLI11::CLI11 shade_warnings)

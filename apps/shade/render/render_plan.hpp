@@ -1,0 +1,95 @@
+// `shade render`: the command line turned into a plan. The option values CLI11 collects
+// (RenderArguments) are checked and combined into picture settings for shade_io, the list of
+// inputs (directories expanded, the --shard subset taken) and the PNG file(s) each input writes
+// (-o as a file, a folder or a {name} template). Every problem found here is a usage error
+// whose message names the option; problems with one input are found when it is rendered.
+#pragma once
+
+#include "io/import.hpp"
+#include "io/scene_build.hpp"
+
+#include <shade/shade.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shade_cli {
+
+// The values as given on the command line; empty or negative: not given.
+struct RenderArguments {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string size;
+  std::string shading;
+  std::string camera;
+  std::vector<std::string> lights;
+  std::string ambient;
+  std::string background;
+  bool no_file_lights = false;
+  double light_intensity = -1.0;
+  std::string up;
+  double crease_angle = -1.0;
+  bool flat_normals = false;
+  int threads = 0;
+  std::string backend;
+  bool quiet = false;
+  bool verbose = false;
+  std::string shard;
+  std::string max_memory;
+  double timeout = 0.0;
+};
+
+// Option checks for CLI11 (their messages follow "--option: ").
+CLI::Validator camera_check();
+CLI::Validator light_check();
+CLI::Validator color_check(std::size_t min_count, std::size_t max_count);
+CLI::Validator up_axis_check();
+CLI::Validator shard_check();
+CLI::Validator byte_size_check();
+// A decimal number in [lo, hi] ("'200' is outside 0..180").
+CLI::Validator number_check(double lo, double hi);
+
+enum class Verbosity { Quiet, Normal, Verbose };
+
+// One PNG an input writes: the whole picture (one shading model, or the three side by side), or
+// one panel of `--shading all` when the output template has {shading}.
+struct OutputTarget {
+  std::string path;  // "-" is stdout
+  std::optional<shade::Shading> only;
+};
+
+struct RenderItem {
+  std::string input;
+  std::size_t index = 0;  // in the whole list (before --shard), from 0
+  bool scene_file = false;
+  std::vector<OutputTarget> outputs;
+  bool create_folders = false;  // a folder or template output: make the folders it names
+  std::string error;  // set when the input cannot be rendered at all (an empty folder, ...)
+};
+
+struct RenderPlan {
+  std::vector<RenderItem> items;  // this shard's, in order
+  std::size_t total_inputs = 0;
+  int shard_index = 0, shard_count = 1;
+  shade::io::PictureSettings settings;  // the command line's (scene files' settings lie under these)
+  shade::io::ImportOptions import;
+  shade::RendererOptions renderer;
+  std::uint64_t max_memory = 0;  // 0: no limit
+  double timeout = 0.0;
+  Verbosity verbosity = Verbosity::Normal;
+};
+
+shade::Expected<RenderPlan> make_plan(const RenderArguments& arguments);
+
+// The {name} (the input's file name without its extension), {dir} (the name of its folder),
+// {index} (its place in the list, from 1, zero-padded to the width of `total`) and {shading}
+// substitutions of an output template. Exposed for tests.
+std::string expand_output_template(const std::string& pattern, const std::string& input, std::size_t index,
+                                   std::size_t total, const std::string& shading);
+
+}  // namespace shade_cli
