@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace shade::detail {
 namespace {
@@ -15,6 +16,7 @@ namespace {
 std::int32_t snap(double window) {
   // Round to nearest 1/256 pixel. The guard band keeps |window| < 2^15.
   double s = std::nearbyint(window * kSubpixels);
+  if (!(s == s)) s = 0.0;  // NaN (callers reject non-finite vertices; this keeps the cast defined)
   s = std::clamp(s, -double(1 << 30), double(1 << 30));
   return static_cast<std::int32_t>(s);
 }
@@ -65,6 +67,7 @@ int attribute_offsets(const DrawState& st, bool back_face, int* offsets) {
 
 const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float* a, const float* b,
                             const float* provoking) {
+  if (!(a[3] > 0.0f) || !(b[3] > 0.0f)) return nullptr;  // see setup_triangle
   double ax, ay, az, aw, bx, by, bz, bw;
   window_of(st, a, ax, ay, az, aw);
   window_of(st, b, bx, by, bz, bw);
@@ -153,7 +156,14 @@ WindowVertex window_vertex(const DrawState& st, const float* clip) {
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const float* va,
                                     const float* vb, const float* vc, const float* provoking,
                                     std::uint64_t& stats_culled) {
+  // Clipping keeps w > 0, but with extreme inputs (|coordinates| near FLT_MAX) its float
+  // interpolation can round w to 0: never divide by such a w.
+  for (const float* v : {va, vb, vc})
+    if (!(v[3] > 0.0f) || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) || !std::isfinite(v[3]))
+      return nullptr;
   const WindowVertex wa = window_vertex(st, va), wb = window_vertex(st, vb), wc = window_vertex(st, vc);
+  for (const WindowVertex* w : {&wa, &wb, &wc})
+    if (!std::isfinite(w->z) || !std::isfinite(w->inv_w)) return nullptr;
   return setup_triangle(arena, st, wa, wb, wc, va, vb, vc, provoking, stats_culled);
 }
 
