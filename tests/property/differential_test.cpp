@@ -1,0 +1,315 @@
+// Differential tests: seeded random triangles and random lit scenes rendered by
+// Backend::Reference and by Backend::Tiled at 1, 2 and 3 threads, on framebuffers that are not
+// multiples of the 64-pixel tile. Coverage and depth must be identical (depth bit for bit),
+// colour within 1/255 of the reference, and the tiled image identical at every thread count.
+#include "support/raster_probe.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+
+namespace shade::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Size {
+  int width, height;
+};
+const Size kSizes[] = {{1, 1}, {63, 65}, {130, 70}, {200, 129}};
+
+struct Config {
+  Backend backend;
+  int threads;
+  std::string name() const {
+    return std::string(backend == Backend::Reference ? "reference" : "tiled") + "/" + std::to_string(threads);
+  }
+};
+const Config kConfigs[] = {{Backend::Reference, 1}, {Backend::Tiled, 1}, {Backend::Tiled, 2}, {Backend::Tiled, 3}};
+
+// Renders `frame` with every configuration into a framebuffer of `size` and compares each with
+// the reference (depth identical, colour within `tolerance`) and the tiled ones among
+// themselves (identical).
+void compare_configs(Size size, const std::function<void(Renderer&, Framebuffer&)>& frame, const std::string& what,
+                     int tolerance = 1) {
+  std::vector<Framebuffer> images;
+  for (const Config& c : kConfigs) {
+    auto r = Renderer::create({c.threads, c.backend});
+    ASSERT_TRUE(r) << r.message();
+    ASSERT_EQ(r->backend(), c.backend);
+    auto fb = Framebuffer::create(size.width, size.height);
+    ASSERT_TRUE(fb);
+    frame(*r, *fb);
+    images.push_back(std::move(*fb));
+  }
+  const std::string where = what + " " + std::to_string(size.width) + "x" + std::to_string(size.height);
+  for (std::size_t i = 1; i < images.size(); ++i) {
+    const FramebufferDiff d = compare(images[0], images[i]);
+    EXPECT_EQ(d.depth_pixels, 0) << where << ", " << kConfigs[i].name() << " vs reference: " << d.first;
+    EXPECT_LE(d.max_color, tolerance) << where << ", " << kConfigs[i].name() << " vs reference: " << d.first;
+    if (d.depth_pixels || d.max_color > tolerance) {
+      save_png(images[0], "differential_" + what + "_reference");
+      save_png(images[i], "differential_" + what + "_" + std::to_string(i));
+    }
+    if (i > 1) {
+      const FramebufferDiff t = compare(images[1], images[i]);
+      EXPECT_EQ(t.depth_pixels + t.color_pixels, 0) << where << ", " << kConfigs[i].name() << " vs tiled/1: " << t.first;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Random window-space triangles: sizes from 1/8 pixel to 30 times the screen, depths in and
+// beyond [0, 1] (near and far clipping), in draws of 1 to 8 with random depth function,
+// depth write, colour mask, shading, culling and scissor.
+struct TriangleFrame {
+  std::vector<glm::vec4> positions;
+  std::vector<glm::vec4> colors;
+  struct Draw {
+    std::size_t first, count;
+    CompareFunc func;
+    bool depth_test, depth_write, cull, flat;
+    std::array<bool, 4> mask;
+    std::optional<Rect> scissor;
+  };
+  std::vector<Draw> draws;
+  float clear_depth;
+};
+
+TriangleFrame random_frame(Rng& rng, Size size, int triangles, double max_log2_screens = 5) {
+  TriangleFrame f;
+  f.clear_depth = float(rng.uniform(0.3, 1.0));
+  const CompareFunc funcs[] = {CompareFunc::Never,   CompareFunc::Less,     CompareFunc::Equal,
+                               CompareFunc::LessEqual, CompareFunc::Greater, CompareFunc::NotEqual,
+                               CompareFunc::GreaterEqual, CompareFunc::Always};
+  const double screen = std::max(size.width, size.height);
+  for (int t = 0; t < triangles;) {
+    TriangleFrame::Draw d;
+    d.first = f.positions.size();
+    d.count = std::size_t(std::min(rng.integer(1, 8), triangles - t));
+    // Mostly the common functions, so that depth actually decides.
+    d.func = rng.chance(0.5) ? (rng.chance(0.5) ? CompareFunc::Less : CompareFunc::LessEqual) : funcs[rng.integer(0, 7)];
+    d.depth_test = !rng.chance(0.1);
+    d.depth_write = !rng.chance(0.15);
+    d.cull = rng.chance(0.2);
+    d.flat = rng.chance(0.3);
+    d.mask = {true, true, true, true};
+    if (rng.chance(0.1)) d.mask[std::size_t(rng.integer(0, 3))] = false;
+    if (rng.chance(0.1))
+      d.scissor = Rect{rng.integer(-5, size.width), rng.integer(-5, size.height), rng.integer(0, size.width + 5),
+                       rng.integer(0, size.height + 5)};
+    for (std::size_t k = 0; k < d.count; ++k, ++t) {
+      const double extent = screen * std::pow(2.0, rng.uniform(-10, max_log2_screens));  // from 1/1024 screen
+      const glm::dvec2 c(rng.uniform(-0.2, 1.2) * size.width, rng.uniform(-0.2, 1.2) * size.height);
+      const double z = rng.uniform(-0.1, 1.1);
+      for (int v = 0; v < 3; ++v) {
+        f.positions.push_back(window_point(c.x + rng.uniform(-extent, extent), c.y + rng.uniform(-extent, extent),
+                                           z + rng.uniform(-0.3, 0.3)));
+        f.colors.push_back({float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), float(rng.uniform(0, 1)),
+                            float(rng.uniform(0, 1))});
+      }
+    }
+    f.draws.push_back(d);
+  }
+  return f;
+}
+
+void draw_frame(const TriangleFrame& f, Renderer& r, Framebuffer& fb, bool coverage_only) {
+  r.clear(fb, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f), f.clear_depth);
+  std::vector<glm::vec4> ids;
+  for (const TriangleFrame::Draw& d : f.draws) {
+    const std::span<const glm::vec4> positions(f.positions.data() + d.first, 3 * d.count);
+    DrawCall call = window_call(positions, fb.width(), fb.height());
+    call.depth_test = d.depth_test;
+    call.depth_func = d.func;
+    call.depth_write = d.depth_write;
+    call.cull = d.cull;
+    call.scissor = d.scissor;
+    if (coverage_only) {
+      // Each triangle its own flat colour: its index in the frame, in RGB (exact in 8 bits).
+      ids.assign(3 * d.count, glm::vec4(0.0f));
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        const std::size_t id = (d.first + k) / 3 + 1;
+        ids[k] = {float(id & 255) / 255.0f, float((id >> 8) & 255) / 255.0f, 0.0f, 1.0f};
+      }
+      call.colors = ids;
+      call.shading = Shading::Flat;
+      call.depth_test = false;
+    } else {
+      call.colors = std::span<const glm::vec4>(f.colors.data() + d.first, 3 * d.count);
+      call.shading = d.flat ? Shading::Flat : Shading::Gouraud;
+      call.color_mask = d.mask;
+    }
+    const Status s = r.draw(fb, call);
+    ASSERT_TRUE(s) << s.message();
+  }
+  r.finish();
+}
+
+TEST(Differential, RandomTriangles) {
+  Rng rng(2024);
+  for (const Size size : kSizes) {
+    for (int frame = 0; frame < 2; ++frame) {
+      const TriangleFrame f = random_frame(rng, size, size.width == 1 ? 200 : 300);
+      const std::string name = "triangles" + std::to_string(frame);
+      compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(f, r, fb, false); }, name);
+      compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(f, r, fb, true); }, name + "_ids", 0);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Random lit scenes: spheres, tori, boxes and cylinders with random materials (some per
+// vertex), colour material, lights of every kind, light model flags, flat / Gouraud / Phong,
+// culling, normal modes, and a camera some objects come close to or pass behind.
+Material random_material(Rng& rng) {
+  Material m;
+  auto c = [&](double lo, double hi) {
+    return glm::vec4(float(rng.uniform(lo, hi)), float(rng.uniform(lo, hi)), float(rng.uniform(lo, hi)),
+                     float(rng.uniform(0.5, 1)));
+  };
+  m.ambient = c(0, 0.5);
+  m.diffuse = c(0, 1);
+  m.specular = c(0, 1);
+  m.emission = rng.chance(0.3) ? c(0, 0.3) : glm::vec4(0, 0, 0, 1);
+  m.shininess = float(rng.uniform(0, 128));
+  return m;
+}
+
+Light random_light(Rng& rng) {
+  const glm::vec3 color(float(rng.uniform(0.2, 1)), float(rng.uniform(0.2, 1)), float(rng.uniform(0.2, 1)));
+  const glm::vec3 where(float(rng.uniform(-4, 4)), float(rng.uniform(-4, 4)), float(rng.uniform(-2, 5)));
+  Light l;
+  switch (rng.integer(0, 2)) {
+    case 0: l = Light::directional(where, color); break;
+    case 1: l = Light::point(where, color); break;
+    default: l = Light::spot(where, -where, float(rng.uniform(10, 90)), float(rng.uniform(0, 64)), color); break;
+  }
+  l.ambient = glm::vec4(color * 0.1f, 1.0f);
+  if (rng.chance(0.4)) {
+    l.constant_attenuation = float(rng.uniform(0.5, 1.5));
+    l.linear_attenuation = float(rng.uniform(0, 0.3));
+    l.quadratic_attenuation = float(rng.uniform(0, 0.1));
+  }
+  l.eye_space = rng.chance(0.2);
+  return l;
+}
+
+Scene random_scene(Rng& rng, Size size, std::vector<std::shared_ptr<Mesh>>& keep) {
+  Scene s;
+  const float aspect = float(size.width) / float(size.height);
+  s.camera = Camera::look_at({float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(3, 6))},
+                             {0, 0, 0}, {0, 1, 0}, float(rng.uniform(30, 70)), aspect, 0.3f, 30.0f);
+  const int lights = rng.integer(1, 4);
+  for (int i = 0; i < lights; ++i) s.lights.push_back(random_light(rng));
+  s.light_model.local_viewer = rng.chance(0.5);
+  s.light_model.two_sided = rng.chance(0.5);
+  s.light_model.separate_specular = rng.chance(0.3);
+  s.light_model.ambient = glm::vec4(float(rng.uniform(0, 0.3)));
+  s.shading = Shading(rng.integer(0, 2));
+  s.cull_back_faces = rng.chance(0.3);
+  s.normal_mode = NormalMode(rng.integer(0, 2));
+  s.background = {0.05f, 0.1f, 0.15f, 1.0f};
+  const int objects = rng.integer(2, 5);
+  for (int i = 0; i < objects; ++i) {
+    auto mesh = std::make_shared<Mesh>();
+    switch (rng.integer(0, 3)) {
+      case 0: *mesh = make_sphere(float(rng.uniform(0.5, 1.5)), rng.integer(6, 24), rng.integer(4, 12)); break;
+      case 1: *mesh = make_torus(float(rng.uniform(0.6, 1.2)), float(rng.uniform(0.15, 0.4)), rng.integer(8, 24), rng.integer(6, 12)); break;
+      case 2: *mesh = make_box(glm::vec3(float(rng.uniform(0.3, 1)), float(rng.uniform(0.3, 1)), float(rng.uniform(0.3, 1)))); break;
+      default: *mesh = make_cylinder(float(rng.uniform(0.3, 0.8)), float(rng.uniform(0.5, 2)), rng.integer(6, 20)); break;
+    }
+    if (rng.chance(0.3)) {
+      for (std::size_t k = 0; k < mesh->positions.size(); ++k)
+        mesh->colors.push_back({float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), 1.0f});
+    } else if (rng.chance(0.2)) {
+      for (std::size_t k = 0; k < mesh->positions.size(); ++k) mesh->materials.push_back(random_material(rng));
+    }
+    keep.push_back(mesh);
+    SceneObject o;
+    o.mesh = mesh;
+    // Within reach of the camera: some objects come near or pass the near plane.
+    const glm::vec3 at(float(rng.uniform(-2, 2)), float(rng.uniform(-1.5, 1.5)), float(rng.uniform(-2, 4.5)));
+    o.world_from_object = glm::translate(glm::mat4(1.0f), at) *
+                          glm::rotate(glm::mat4(1.0f), float(rng.uniform(0, 2 * kPi)),
+                                      glm::normalize(glm::vec3(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), 0.5f))) *
+                          glm::scale(glm::mat4(1.0f), glm::vec3(float(rng.uniform(0.6, 1.4)), float(rng.uniform(0.6, 1.4)),
+                                                                float(rng.uniform(0.6, 1.4))));
+    o.front_material = random_material(rng);
+    o.back_material = random_material(rng);
+    if (!mesh->colors.empty()) {
+      o.color_material.enabled = true;
+      o.color_material.mode = ColorMaterialMode(rng.integer(0, 4));
+    }
+    if (rng.chance(0.5)) o.shading = Shading(rng.integer(0, 2));
+    o.lighting = !rng.chance(0.1);
+    s.objects.push_back(o);
+  }
+  return s;
+}
+
+TEST(Differential, RandomScenes) {
+  Rng rng(77);
+  for (const Size size : kSizes) {
+    for (int i = 0; i < 4; ++i) {
+      std::vector<std::shared_ptr<Mesh>> meshes;
+      const Scene scene = random_scene(rng, size, meshes);
+      compare_configs(size, [&](Renderer& r, Framebuffer& fb) {
+        const Status s = r.render(scene, fb);
+        ASSERT_TRUE(s) << s.message();
+        // One image per size to look at.
+        if (i == 0 && r.backend() == Backend::Reference)
+          save_png(fb, "differential_scene_" + std::to_string(size.width) + "x" + std::to_string(size.height));
+      }, "scene" + std::to_string(i));
+    }
+  }
+}
+
+// Draws large enough for the renderer to set up their triangles in parallel (thousands of
+// triangles in one draw): the tiles must still see them in submission order.
+TEST(Differential, LargeDraws) {
+  Rng rng(31);
+  const Size size{130, 70};
+  TriangleFrame f = random_frame(rng, size, 6000, -3);
+  // One draw of all of them: depth Less, written, Gouraud.
+  f.draws.assign(1, TriangleFrame::Draw{0, 6000, CompareFunc::Less, true, true, false, false,
+                                        {true, true, true, true}, std::nullopt});
+  compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(f, r, fb, false); }, "large_draw");
+  compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(f, r, fb, true); }, "large_draw_ids", 0);
+  std::vector<std::shared_ptr<Mesh>> meshes;
+  Scene scene = random_scene(rng, size, meshes);
+  auto fine = std::make_shared<Mesh>(make_sphere(1.2f, 100, 50));  // 9800 triangles
+  meshes.push_back(fine);
+  scene.objects.front().mesh = fine;
+  compare_configs(size, [&](Renderer& r, Framebuffer& fb) {
+    const Status s = r.render(scene, fb);
+    ASSERT_TRUE(s) << s.message();
+  }, "large_scene");
+}
+
+// A scene that does not change between frames renders the same every frame on every back end
+// (no state left behind by the previous frame, such as bins or arenas).
+TEST(Differential, RepeatedFramesAreIdentical) {
+  Rng rng(5);
+  std::vector<std::shared_ptr<Mesh>> meshes;
+  const Size size{130, 70};
+  const Scene scene = random_scene(rng, size, meshes);
+  for (const Config& c : kConfigs) {
+    auto r = Renderer::create({c.threads, c.backend});
+    ASSERT_TRUE(r);
+    auto first = Framebuffer::create(size.width, size.height), again = Framebuffer::create(size.width, size.height);
+    ASSERT_TRUE(first && again);
+    ASSERT_TRUE(r->render(scene, *first));
+    ASSERT_TRUE(r->render(scene, *again));
+    ASSERT_TRUE(r->render(scene, *again));
+    const FramebufferDiff d = compare(*first, *again);
+    EXPECT_EQ(d.depth_pixels + d.color_pixels, 0) << c.name() << ": " << d.first;
+  }
+}
+
+}  // namespace
+}  // namespace shade::test
