@@ -178,7 +178,7 @@ bool query(const Context& c, GLenum pname, Value& out) {
   }
 }
 
-// Looks `pname` up for a glGet call; null after setting the error.
+// Looks `pname` up for a glGet call; false (after setting the error) when it cannot.
 bool fetch(GLenum pname, Value& v, const char* where) {
   Context* c = current();
   if (c == nullptr || !outside_begin_end(*c, where)) return false;

@@ -5,6 +5,7 @@
 #include "context.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -12,8 +13,20 @@ using namespace shade::gl;
 
 namespace {
 
+// Nesting bounds the depth of list calls but not their number: lists that each call several
+// lists grow exponentially (9 names over 64 levels would never end). One outermost call makes at
+// most this many nested list calls (far more than a program makes); the rest are dropped with
+// GL_OUT_OF_MEMORY.
+constexpr std::uint64_t kMaxNestedCalls = std::uint64_t(1) << 20;
+
 void call_list(Context& c, GLuint name) {
   if (c.list_call_depth >= kMaxListNesting) return;
+  if (c.list_call_depth == 0) {
+    c.nested_list_calls = 0;
+  } else if (++c.nested_list_calls > kMaxNestedCalls) {
+    if (c.nested_list_calls == kMaxNestedCalls + 1) set_error(c, GL_OUT_OF_MEMORY, "glCallList");
+    return;
+  }
   const auto it = c.lists->lists.find(name);
   if (it == c.lists->lists.end()) return;  // an undefined list does nothing (GL 2.1 5.4)
   const std::shared_ptr<const DisplayList> list = it->second;  // kept alive while it runs
@@ -22,23 +35,27 @@ void call_list(Context& c, GLuint name) {
   --c.list_call_depth;
 }
 
-// Reads name k of glCallLists' array as GL 2.1 table 5.2 says.
-bool list_name(GLenum type, const void* lists, GLsizei k, GLuint& out) {
+bool is_list_name_type(GLenum type) {
+  return (type >= GL_BYTE && type <= GL_FLOAT) || type == GL_2_BYTES || type == GL_3_BYTES || type == GL_4_BYTES;
+}
+
+// Reads name k of glCallLists' array as GL 2.1 table 5.2 says (`type` is a list name type).
+void list_name(GLenum type, const void* lists, GLsizei k, GLuint& out) {
   const auto* b = static_cast<const unsigned char*>(lists);
   switch (type) {
-    case GL_BYTE: out = GLuint(GLint(reinterpret_cast<const GLbyte*>(b)[k])); return true;
-    case GL_UNSIGNED_BYTE: out = b[k]; return true;
-    case GL_SHORT: { GLshort v; std::memcpy(&v, b + 2 * k, 2); out = GLuint(GLint(v)); return true; }
-    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, b + 2 * k, 2); out = v; return true; }
-    case GL_INT: { GLint v; std::memcpy(&v, b + 4 * k, 4); out = GLuint(v); return true; }
-    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, b + 4 * k, 4); out = v; return true; }
-    case GL_FLOAT: { GLfloat v; std::memcpy(&v, b + 4 * k, 4); out = std::isfinite(v) ? GLuint(GLint(v)) : 0; return true; }
-    case GL_2_BYTES: out = GLuint(b[2 * k]) << 8 | b[2 * k + 1]; return true;
-    case GL_3_BYTES: out = GLuint(b[3 * k]) << 16 | GLuint(b[3 * k + 1]) << 8 | b[3 * k + 2]; return true;
+    case GL_BYTE: out = GLuint(GLint(reinterpret_cast<const GLbyte*>(b)[k])); return;
+    case GL_UNSIGNED_BYTE: out = b[k]; return;
+    case GL_SHORT: { GLshort v; std::memcpy(&v, b + 2 * k, 2); out = GLuint(GLint(v)); return; }
+    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, b + 2 * k, 2); out = v; return; }
+    case GL_INT: { GLint v; std::memcpy(&v, b + 4 * k, 4); out = GLuint(v); return; }
+    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, b + 4 * k, 4); out = v; return; }
+    case GL_FLOAT: { GLfloat v; std::memcpy(&v, b + 4 * k, 4); out = std::isfinite(v) ? GLuint(GLint(v)) : 0; return; }
+    case GL_2_BYTES: out = GLuint(b[2 * k]) << 8 | b[2 * k + 1]; return;
+    case GL_3_BYTES: out = GLuint(b[3 * k]) << 16 | GLuint(b[3 * k + 1]) << 8 | b[3 * k + 2]; return;
     case GL_4_BYTES:
       out = GLuint(b[4 * k]) << 24 | GLuint(b[4 * k + 1]) << 16 | GLuint(b[4 * k + 2]) << 8 | b[4 * k + 3];
-      return true;
-    default: return false;
+      return;
+    default: out = 0; return;
   }
 }
 
@@ -98,8 +115,7 @@ GLAPI void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
   Context* c = current();
   if (c == nullptr) return;
   std::vector<GLuint> names;
-  GLuint probe = 0;
-  const bool type_ok = list_name(type, "\0\0\0\0", 0, probe);
+  const bool type_ok = is_list_name_type(type);
   if (n > 0 && type_ok && lists != nullptr) {
     names.resize(std::size_t(n));
     for (GLsizei k = 0; k < n; ++k) list_name(type, lists, k, names[std::size_t(k)]);

@@ -4,6 +4,7 @@
 #include "context.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 using namespace shade::gl;
 

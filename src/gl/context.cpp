@@ -172,10 +172,10 @@ bool outside_begin_end(Context& c, const char* where) {
 bool ensure_framebuffer(Context& c) {
   if (c.buffer == nullptr) return false;
   if (!c.framebuffer_stale && c.framebuffer) return true;
-  // The old framebuffer's queued pixels land first; its depth carries over when the size is
-  // unchanged (Mesa keeps the depth buffer of a same-sized drawable).
+  // Callers finish() before they change the binding, so the old framebuffer has no queued
+  // pixels left; its depth carries over when the size is unchanged (Mesa keeps the depth
+  // buffer of a same-sized drawable).
   c.renderer.finish();
-  if (c.shadow) finish(c);
   std::vector<float> depth;
   if (c.framebuffer && c.framebuffer->width() == c.width && c.framebuffer->height() == c.height) {
     depth.resize(std::size_t(c.width) * std::size_t(c.height));
@@ -211,7 +211,10 @@ bool ensure_framebuffer(Context& c) {
 
 void finish(Context& c) {
   c.renderer.finish();
-  if (!c.shadow || !c.framebuffer || c.buffer == nullptr) return;
+  // A shadow is converted only when something was drawn into it since the last time, so that
+  // a context destroyed after its buffer was freed (and after glFinish) writes nothing.
+  if (!c.shadow || !c.shadow_dirty || !c.framebuffer || c.buffer == nullptr) return;
+  c.shadow_dirty = false;
   for (int y = 0; y < c.height; ++y) {
     const std::uint8_t* row = c.framebuffer->row(y);
     for (int x = 0; x < c.width; ++x) to_user(c.format, row + 4 * x, user_pixel(c, x, y));
@@ -224,41 +227,18 @@ void track_color_material(Context& c) {
   if (c.color_material_face != GL_FRONT) apply_tracked(c.back_material, c.color_material_mode, c.current_color);
 }
 
-void draw_vertices(Context& c, GLenum mode) {
-  const std::uint32_t n = std::uint32_t(c.vertices.size());
-  if (n == 0 || c.viewport_width == 0 || c.viewport_height == 0) return;
-  if (!ensure_framebuffer(c)) return;
-  c.scratch_indices.clear();
-  DrawCall call;
-  call.primitive = assemble(mode, n, c.scratch_indices);
-  if (c.scratch_indices.empty()) return;
+namespace {
 
-  c.scratch_positions.resize(n);
-  c.scratch_normals.resize(n);
-  c.scratch_colors.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const ImmediateVertex& v = c.vertices[i];
-    c.scratch_positions[i] = v.position;
-    c.scratch_normals[i] = v.normal;
-    c.scratch_colors[i] = v.color;
-  }
+// The DrawCall state common to every draw of the context (all but primitive and indices).
+DrawCall draw_state(Context& c) {
+  DrawCall call;
   call.positions = c.scratch_positions;
   call.normals = c.scratch_normals;
   call.colors = c.scratch_colors;
   if (c.material_snapshots.size() > 1) {
-    // glMaterial inside glBegin/glEnd: each vertex takes the material current at its glVertex.
-    c.scratch_front.resize(n);
-    c.scratch_back.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const auto& m = c.material_snapshots[c.vertices[i].material];
-      c.scratch_front[i] = m.first;
-      c.scratch_back[i] = m.second;
-    }
     call.front_materials = c.scratch_front;
     call.back_materials = c.scratch_back;
   }
-  call.indices = c.scratch_indices;
-
   call.eye_from_object = c.modelview.top();
   call.clip_from_eye = c.projection.top();
   call.normal_mode = c.normalize ? NormalMode::Normalize
@@ -266,7 +246,7 @@ void draw_vertices(Context& c, GLenum mode) {
                                         : NormalMode::AsTransformed;
   call.lighting = c.lighting;
   c.scratch_lights.clear();
-  for (int i = 0; i < kMaxLights; ++i)
+  for (int i = 0; c.lighting && i < kMaxLights; ++i)
     if (c.light_enabled[std::size_t(i)]) c.scratch_lights.push_back(c.lights[std::size_t(i)]);
   call.lights = c.scratch_lights;
   call.light_model = c.light_model;
@@ -277,7 +257,6 @@ void draw_vertices(Context& c, GLenum mode) {
   call.color_material = ColorMaterial{c.color_material, face_of(c.color_material_face),
                                       color_material_mode_of(c.color_material_mode)};
   call.shading = shading_of(c.shade_model);
-
   call.viewport = Viewport{c.viewport_x, c.viewport_y, c.viewport_width, c.viewport_height};
   call.depth_near = c.depth_near;
   call.depth_far = c.depth_far;
@@ -290,9 +269,97 @@ void draw_vertices(Context& c, GLenum mode) {
   call.cull = c.cull_face;
   call.cull_face = face_of(c.cull_face_mode);
   call.front_face = c.front_face == GL_CW ? Winding::Clockwise : Winding::CounterClockwise;
+  return call;
+}
 
+void submit(Context& c, DrawCall call, Primitive primitive, const std::vector<std::uint32_t>& indices) {
+  if (indices.empty()) return;
+  call.primitive = primitive;
+  call.indices = indices;
+  c.shadow_dirty = true;
   const Status s = c.renderer.draw(*c.framebuffer, call);
   if (!s && debug_enabled()) std::fprintf(stderr, "shadegl: draw skipped: %s\n", s.message().c_str());
+}
+
+// glPolygonMode other than GL_FILL (GL 2.1 section 3.5.4): each polygon is culled and takes the
+// mode of the face it shows, decided as setup does (the sign of its area in window coordinates
+// and glFrontFace); a polygon with a vertex at w <= 0 counts as front facing. LINE draws its
+// edges, POINT its vertices, FILL its triangles.
+void draw_polygon_modes(Context& c, GLenum mode, const DrawCall& state) {
+  const std::uint32_t n = std::uint32_t(c.vertices.size());
+  std::vector<std::uint32_t> runs, first, fill, lines, points;
+  const std::uint32_t triangles_each = polygons(mode, n, runs, first);
+  const glm::mat4 clip_from_object = c.projection.top() * c.modelview.top();
+  std::vector<glm::vec4> clip(n);
+  for (std::uint32_t i = 0; i < n; ++i) clip[i] = clip_from_object * c.scratch_positions[i];
+  for (std::size_t k = 0; k + 1 < first.size(); ++k) {
+    const std::uint32_t b = first[k], e = first[k + 1];
+    double area = 0.0;
+    bool visible_w = true;
+    for (std::uint32_t i = b; i < e; ++i) {
+      const glm::vec4 p = clip[runs[i]], q = clip[runs[i + 1 < e ? i + 1 : b]];
+      if (!(p.w > 0.0f)) visible_w = false;
+      area += double(p.x / p.w) * double(q.y / q.w) - double(q.x / q.w) * double(p.y / p.w);
+    }
+    const bool front = !visible_w || ((area > 0.0) == (c.front_face == GL_CCW));
+    if (c.cull_face && (c.cull_face_mode == GL_FRONT_AND_BACK || (c.cull_face_mode == GL_FRONT) == front)) continue;
+    const GLenum face_mode = front ? c.polygon_mode_front : c.polygon_mode_back;
+    if (face_mode == GL_LINE) {
+      for (std::uint32_t i = b; i < e; ++i) {
+        lines.push_back(runs[i]);
+        lines.push_back(runs[i + 1 < e ? i + 1 : b]);
+      }
+    } else if (face_mode == GL_POINT) {
+      for (std::uint32_t i = b; i < e; ++i) points.push_back(runs[i]);
+    } else {
+      const std::size_t t0 = k * triangles_each * 3;
+      fill.insert(fill.end(), c.scratch_indices.begin() + std::ptrdiff_t(t0),
+                  c.scratch_indices.begin() + std::ptrdiff_t(t0 + triangles_each * 3));
+    }
+  }
+  submit(c, state, Primitive::Triangles, fill);
+  DrawCall unculled = state;
+  unculled.cull = false;  // culling was decided above, per polygon
+  submit(c, unculled, Primitive::Lines, lines);
+  submit(c, unculled, Primitive::Points, points);
+}
+
+}  // namespace
+
+void draw_vertices(Context& c, GLenum mode) {
+  const std::uint32_t n = std::uint32_t(c.vertices.size());
+  if (n == 0 || c.viewport_width == 0 || c.viewport_height == 0) return;
+  if (!ensure_framebuffer(c)) return;
+  c.scratch_indices.clear();
+  const Primitive primitive = assemble(mode, n, c.scratch_indices);
+  if (c.scratch_indices.empty()) return;
+
+  c.scratch_positions.resize(n);
+  c.scratch_normals.resize(n);
+  c.scratch_colors.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const ImmediateVertex& v = c.vertices[i];
+    c.scratch_positions[i] = v.position;
+    c.scratch_normals[i] = v.normal;
+    c.scratch_colors[i] = v.color;
+  }
+  if (c.material_snapshots.size() > 1) {
+    // glMaterial inside glBegin/glEnd: each vertex takes the material current at its glVertex.
+    c.scratch_front.resize(n);
+    c.scratch_back.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const auto& m = c.material_snapshots[c.vertices[i].material];
+      c.scratch_front[i] = m.first;
+      c.scratch_back[i] = m.second;
+    }
+  }
+  const DrawCall state = draw_state(c);
+  const bool filled = c.polygon_mode_front == GL_FILL && c.polygon_mode_back == GL_FILL;
+  if (primitive == Primitive::Triangles && !filled) {
+    draw_polygon_modes(c, mode, state);
+    return;
+  }
+  submit(c, state, primitive, c.scratch_indices);
 }
 
 void clear_buffers(Context& c, GLbitfield mask) {
@@ -305,6 +372,7 @@ void clear_buffers(Context& c, GLbitfield mask) {
   if (!color && !depth) return;
   std::optional<Rect> area;
   if (c.scissor_test) area = Rect{c.scissor_x, c.scissor_y, c.scissor_width, c.scissor_height};
+  c.shadow_dirty = true;
   c.renderer.clear(*c.framebuffer, color, depth, area, c.color_mask);
 }
 

@@ -100,6 +100,7 @@ struct Context {
   std::optional<Framebuffer> framebuffer;
   bool framebuffer_stale = true;
   bool shadow = false;
+  bool shadow_dirty = false;  // the shadow has pixels the user's buffer does not have yet
   Renderer renderer;
   bool viewport_initialized = false;
   std::vector<std::uint8_t> depth_export;  // OSMesaGetDepthBuffer's copy, bottom row first
@@ -185,6 +186,7 @@ struct Context {
   GLuint compiling_name = 0;
   std::shared_ptr<DisplayList> compiling_list;
   int list_call_depth = 0;
+  std::uint64_t nested_list_calls = 0;  // made by the outermost glCallList(s) running
 
   // ---- scratch streams of one draw, reused to avoid allocation ----
   std::vector<glm::vec4> scratch_positions, scratch_colors;
@@ -223,6 +225,7 @@ template <class F> void dispatch(F&& command) {
 }
 
 // Binds the framebuffer to the OSMesa buffer if the binding changed; false if there is none.
+// Whoever changes the binding (buffer, size, row length, Y_UP) calls finish() first.
 bool ensure_framebuffer(Context& c);
 // Writes every queued pixel into the user's buffer (and converts a shadow framebuffer).
 void finish(Context& c);

@@ -160,14 +160,13 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) { return g_current_
 GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
   Context* c = current();
   if (c == nullptr) return;
-  switch (pname) {
-    case OSMESA_ROW_LENGTH:
-      if (value < 0) return set_error(*c, GL_INVALID_VALUE, "OSMesaPixelStore");
-      c->row_length = value;
-      break;
-    case OSMESA_Y_UP: c->y_up = value != 0; break;
-    default: return set_error(*c, GL_INVALID_ENUM, "OSMesaPixelStore");
-  }
+  if (pname != OSMESA_ROW_LENGTH && pname != OSMESA_Y_UP) return set_error(*c, GL_INVALID_ENUM, "OSMesaPixelStore");
+  if (pname == OSMESA_ROW_LENGTH && value < 0) return set_error(*c, GL_INVALID_VALUE, "OSMesaPixelStore");
+  finish(*c);  // what was drawn lands in the layout it was drawn for
+  if (pname == OSMESA_ROW_LENGTH)
+    c->row_length = value;
+  else
+    c->y_up = value != 0;
   c->framebuffer_stale = true;
   ensure_framebuffer(*c);
 }

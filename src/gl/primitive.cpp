@@ -79,4 +79,47 @@ Primitive assemble(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out
   }
 }
 
+std::uint32_t polygons(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out,
+                       std::vector<std::uint32_t>& first) {
+  auto open = [&] { first.push_back(std::uint32_t(out.size())); };
+  std::uint32_t triangles_each = 0;
+  switch (mode) {
+    case GL_TRIANGLES:
+      for (std::uint32_t i = 0; i + 2 < n; i += 3) { open(); out.insert(out.end(), {i, i + 1, i + 2}); }
+      triangles_each = 1;
+      break;
+    case GL_TRIANGLE_STRIP:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) {
+        open();
+        if (i % 2 == 0) out.insert(out.end(), {i, i + 1, i + 2});
+        else out.insert(out.end(), {i + 1, i, i + 2});
+      }
+      triangles_each = 1;
+      break;
+    case GL_TRIANGLE_FAN:
+      for (std::uint32_t i = 1; i + 1 < n; ++i) { open(); out.insert(out.end(), {0, i, i + 1}); }
+      triangles_each = 1;
+      break;
+    case GL_QUADS:
+      for (std::uint32_t i = 0; i + 3 < n; i += 4) { open(); out.insert(out.end(), {i, i + 1, i + 2, i + 3}); }
+      triangles_each = 2;
+      break;
+    case GL_QUAD_STRIP:
+      for (std::uint32_t i = 0; i + 3 < n; i += 2) { open(); out.insert(out.end(), {i, i + 1, i + 3, i + 2}); }
+      triangles_each = 2;
+      break;
+    case GL_POLYGON:
+      if (n >= 3) {
+        open();
+        for (std::uint32_t i = 0; i < n; ++i) out.push_back(i);
+        triangles_each = n - 2;
+      }
+      break;
+    default:
+      break;
+  }
+  first.push_back(std::uint32_t(out.size()));
+  return triangles_each;
+}
+
 }  // namespace shade::gl

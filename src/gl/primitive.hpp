@@ -20,4 +20,12 @@ bool is_primitive_mode(GLenum mode);
 // Incomplete trailing primitives are dropped, as GL does.
 Primitive assemble(GLenum mode, std::uint32_t count, std::vector<std::uint32_t>& indices);
 
+// For glPolygonMode (GL 2.1 section 3.5.4): the polygons that `count` vertices drawn with a
+// polygon `mode` make, each as its vertices in GL's order (strip triangles alternate, the quads
+// of a quad strip are (2i, 2i+1, 2i+3, 2i+2)), appended to `vertices`; polygon k is
+// [first[k], first[k + 1]). Returns how many of assemble()'s triangles each polygon has, in the
+// same order (0 when `mode` draws no polygons).
+std::uint32_t polygons(GLenum mode, std::uint32_t count, std::vector<std::uint32_t>& vertices,
+                       std::vector<std::uint32_t>& first);
+
 }  // namespace shade::gl

@@ -1,0 +1,73 @@
+# The conformance suite (issue 3): each GL program in programs/ is built twice, against Mesa's
+# OSMesa (pkg-config osmesa, libosmesa6-dev: the reference, for tests only) and against
+# libshadegl, and shade_gl_compare runs both and compares the images (ctest label
+# `conformance`). The tolerance is justified by Mesa's own llvmpipe/softpipe differences, which
+# every test measures and prints again (docs/gl.md).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Tolerance (docs/gl.md "Conformance"): shade may differ from llvmpipe (pixels off by more than
+# 2/255) on no larger a share of the image than softpipe does on the same program, measured in
+# the same run, and never less than this floor: the largest llvmpipe/softpipe share measured on
+# the programs where the two drivers make the same choices (0.069%, flat_primitives), rounded up.
+set(SHADE_CONFORMANCE_FLOOR 0.1 CACHE STRING "Conformance: floor of the allowance, % of pixels")
+
+set(SHADE_CONFORMANCE_C_FLAGS -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+set(SHADE_CONFORMANCE_OUT ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+add_executable(shade_gl_compare compare.cpp)
+target_link_libraries(shade_gl_compare PRIVATE shade shade_warnings)
+
+# conformance_program(NAME SOURCE [DEFINES d...] [TEXT]): conformance_NAME_mesa / _shade and the
+# ctest conformance.NAME.
+function(conformance_program name source)
+  cmake_parse_arguments(P "TEXT" "" "DEFINES" ${ARGN})
+  foreach(variant mesa shade)
+    set(exe conformance_${name}_${variant})
+    add_executable(${exe} programs/${source} programs/conformance.c)
+    target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/programs)
+    target_compile_options(${exe} PRIVATE ${SHADE_CONFORMANCE_C_FLAGS})
+    target_compile_definitions(${exe} PRIVATE ${P_DEFINES})
+    if(variant STREQUAL mesa)
+      # The reference is Mesa, not under test: no sanitizers (Mesa's own leaks and JIT code
+      # would fail an asan+ubsan run).
+      target_compile_definitions(${exe} PRIVATE CONFORMANCE_MESA=1)
+      target_compile_options(${exe} PRIVATE -fno-sanitize=all)
+      target_link_options(${exe} PRIVATE -fno-sanitize=all)
+      target_link_libraries(${exe} PRIVATE PkgConfig::OSMESA m)
+    else()
+      target_link_libraries(${exe} PRIVATE shadegl m)
+    endif()
+  endforeach()
+  if(P_TEXT)
+    set(mode --text)
+  else()
+    set(mode --floor ${SHADE_CONFORMANCE_FLOOR})
+  endif()
+  add_test(NAME conformance.${name}
+    COMMAND shade_gl_compare --name ${name} --mesa $<TARGET_FILE:conformance_${name}_mesa>
+            --shade $<TARGET_FILE:conformance_${name}_shade> --out ${SHADE_CONFORMANCE_OUT} ${mode})
+  set_tests_properties(conformance.${name} PROPERTIES LABELS conformance TIMEOUT 120)
+endfunction()
+
+conformance_program(materials materials.c)
+conformance_program(materials_local_viewer materials.c DEFINES LOCAL_VIEWER=1)
+conformance_program(spot_lights spot_lights.c)
+conformance_program(attenuation attenuation.c)
+conformance_program(two_sided two_sided.c)
+conformance_program(color_material color_material.c)
+conformance_program(flat_primitives flat_primitives.c)
+conformance_program(clipping clipping.c)
+conformance_program(lines_points lines_points.c)
+conformance_program(display_lists display_lists.c)
+conformance_program(vertex_arrays vertex_arrays.c)
+conformance_program(gears gears.c)
+conformance_program(normals normals.c)
+conformance_program(fragment_ops fragment_ops.c)
+conformance_program(osmesa_buffers osmesa_buffers.c)
+conformance_program(phong phong.c)
+conformance_program(polygon_modes polygon_modes.c)
+conformance_program(errors errors.c TEXT)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../gl/CMakeLists.txt)
+  add_subdirectory(../gl ${CMAKE_CURRENT_BINARY_DIR}/gl)
+endif()
