@@ -13,8 +13,16 @@ target_compile_definitions(shade_test_support PUBLIC
   SHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# The golden tests render the demo scene (apps/shade's shade_demo library) and the CLI tests in
+# unit/ run bin/shade: with SHADE_BUILD_APPS=OFF both are left out.
 foreach(kind unit analytic property golden)
+  if(kind STREQUAL "golden" AND NOT TARGET shade_demo)
+    continue()
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
+  if(kind STREQUAL "unit" AND NOT TARGET shade_cli)
+    list(FILTER sources EXCLUDE REGEX "cli_test\\.cpp$")
+  endif()
   if(sources)
     add_executable(shade_${kind}_tests ${sources})
     target_link_libraries(shade_${kind}_tests PRIVATE shade_test_support GTest::gtest_main shade_warnings)
@@ -22,13 +30,12 @@ foreach(kind unit analytic property golden)
   endif()
 endforeach()
 
-# The golden tests render the demo scene (apps/shade's shade_demo library); the CLI tests in
-# unit/ run bin/shade.
-if(NOT TARGET shade_cli)
-  message(FATAL_ERROR "the tests need the command-line tool: configure with SHADE_BUILD_APPS=ON")
+if(TARGET shade_demo)
+  target_link_libraries(shade_golden_tests PRIVATE shade_demo)
 endif()
-target_link_libraries(shade_golden_tests PRIVATE shade_demo)
-add_dependencies(shade_unit_tests shade_cli)
+if(TARGET shade_cli)
+  add_dependencies(shade_unit_tests shade_cli)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt AND TARGET shadegl)
   add_subdirectory(conformance)
