@@ -127,6 +127,10 @@ bool clip_line(const ClipPlanes& cp, std::uint32_t mask, const float* a, const f
     out_a[k] = a[k] + t0 * (b[k] - a[k]);
     out_b[k] = a[k] + t1 * (b[k] - a[k]);
   }
+  // As for triangles: float interpolation of extreme inputs must not hand setup a w <= 0.
+  for (const float* v : {out_a, out_b})
+    for (int k = 0; k < 4; ++k)
+      if (!std::isfinite(v[k]) || (k == 3 && !(v[3] > 0.0f))) return false;
   return true;
 }
 

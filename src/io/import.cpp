@@ -91,11 +91,15 @@ glm::mat4 global_transform(const aiNode* node) {
 }
 
 // Assimp's error text, one line, with its typical "file ... " noise turned into our wording.
-std::string import_error(const std::string& path, const std::string& assimp_message) {
+// A file whose extension no importer claims is sniffed by every importer; when that fails, the
+// one that tried last has the last word ("OBJ: Invalid face index." for a PNG): the truth is that
+// the format is unknown.
+std::string import_error(const Assimp::Importer& importer, const std::string& path, const std::string& assimp_message) {
   const std::string message = one_line(assimp_message);
   if (message.find("bad_alloc") != std::string::npos) return "ran out of memory while importing";
-  if (message.find("No suitable reader found") != std::string::npos) {
-    const std::string ext = lower_extension(path);
+  const std::string ext = lower_extension(path);
+  if (message.find("No suitable reader found") != std::string::npos ||
+      (!ext.empty() && !importer.IsExtensionSupported("." + ext))) {
     return ext.empty() ? "unknown format: no importer recognises the file's content"
                        : "unknown format: no importer reads '." + ext + "' files or recognises the content";
   }
@@ -148,7 +152,8 @@ public:
         std::string where;
         facts.texture_average = cached_texture(facts.diffuse_texture, where);
         out_.notes.push_back("material '" + facts.name + "': texture " + facts.diffuse_texture +
-                             (facts.texture_average ? " drawn as its average colour" : " not found or not decodable; ignored"));
+                             (facts.texture_average ? " (" + where + ") drawn as its average colour"
+                                                    : " not found or not decodable; ignored"));
       }
       MappedMaterial mapped = map_material(facts);
       for (std::string& note : mapped.notes) out_.notes.push_back(std::move(note));
@@ -220,7 +225,12 @@ public:
       const glm::mat4 world = node ? global_transform(node) : glm::mat4(1.0f);
       FileCamera c;
       c.name = camera->mName.C_Str();
-      c.eye = glm::vec3(world * glm::vec4(camera->mPosition.x, camera->mPosition.y, camera->mPosition.z, 1.0f));
+      // glTF cameras sit at their node's origin; Assimp's glTF importer also copies the node's
+      // translation into mPosition, which would apply it twice.
+      const glm::vec4 local = format_ == SourceFormat::Gltf
+                                  ? glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)
+                                  : glm::vec4(camera->mPosition.x, camera->mPosition.y, camera->mPosition.z, 1.0f);
+      c.eye = glm::vec3(world * local);
       c.forward = glm::mat3(world) * glm::vec3(camera->mLookAt.x, camera->mLookAt.y, camera->mLookAt.z);
       c.up = glm::mat3(world) * glm::vec3(camera->mUp.x, camera->mUp.y, camera->mUp.z);
       if (camera->mOrthographicWidth > 0.0f) {
@@ -244,9 +254,12 @@ public:
 private:
   std::optional<glm::vec4> cached_texture(const std::string& reference, std::string& where) {
     const auto it = textures_.find(reference);
-    if (it != textures_.end()) return it->second;
+    if (it != textures_.end()) {
+      where = it->second.second;
+      return it->second.first;
+    }
     const auto average = average_color_of_texture(scene_, directory_, reference, where);
-    textures_.emplace(reference, average);
+    textures_.emplace(reference, std::make_pair(average, where));
     return average;
   }
 
@@ -334,23 +347,34 @@ private:
   std::string directory_;
   std::vector<MappedMaterial> materials_;
   std::vector<BuiltMesh> meshes_;
-  std::unordered_map<std::string, std::optional<glm::vec4>> textures_;
+  // Texture reference -> (average colour, where it was found).
+  std::unordered_map<std::string, std::pair<std::optional<glm::vec4>, std::string>> textures_;
   bool depth_warned_ = false;
   bool instances_warned_ = false;
 };
 
 std::string no_triangles_message(const aiScene& scene, const ImportStats& stats) {
   std::string detail;
+  const std::size_t dropped = stats.dropped_nonfinite + stats.dropped_degenerate + stats.dropped_out_of_range;
+  std::size_t vertices = 0, faces = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    vertices += scene.mMeshes[m]->mNumVertices;
+    faces += scene.mMeshes[m]->mNumFaces;
+  }
   if (stats.lines > 0 || stats.points > 0) {
     detail = " (it has " + std::to_string(stats.lines) + " lines and " + std::to_string(stats.points) +
              " points; shade draws triangles only so far)";
-  } else if (stats.dropped_nonfinite + stats.dropped_degenerate + stats.dropped_out_of_range > 0) {
-    detail = " (every triangle has a NaN/infinite vertex, zero area or a bad index)";
+  } else if (dropped > 0) {
+    detail = " (of its " + std::to_string(dropped) + " triangles, " + std::to_string(stats.dropped_nonfinite) +
+             " have a NaN or infinite vertex, " + std::to_string(stats.dropped_degenerate) + " zero area, " +
+             std::to_string(stats.dropped_out_of_range) + " an out-of-range index)";
   } else if (scene.mNumMeshes == 0 && (scene.mNumLights > 0 || scene.mNumCameras > 0)) {
     detail = " (it holds only " + std::to_string(scene.mNumLights) + " lights and " +
              std::to_string(scene.mNumCameras) + " cameras)";
   } else if (scene.mNumMeshes == 0) {
     detail = " (no meshes)";
+  } else if (faces == 0) {
+    detail = " (its meshes have " + std::to_string(vertices) + " vertices but no faces: a point cloud)";
   } else {
     detail = " (its meshes are not used by its node graph)";
   }
@@ -382,10 +406,10 @@ Expected<ImportedModel> import_model(const std::string& path, const ImportOption
     // Assimp's made-up bone pyramids: report them as having no geometry instead.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
     const aiScene* scene = importer.ReadFile(path, 0);
-    if (!scene) return Status::error(import_error(path, importer.GetErrorString()));
+    if (!scene) return Status::error(import_error(importer, path, importer.GetErrorString()));
     if (Status s = check_structure(*scene); !s) return s;
     scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
-    if (!scene) return Status::error(import_error(path, importer.GetErrorString()));
+    if (!scene) return Status::error(import_error(importer, path, importer.GetErrorString()));
     if (model.format == SourceFormat::Gltf && scene->mMetaData) {
       // glTF 1 files (.gltf too) carry their version; only glTF 2 conventions are special.
       aiString version;

@@ -145,12 +145,16 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
   const bool several = d.models.size() > 1;
 
   for (const ModelEntry& entry : d.models) {
-    const std::string prefix = several ? entry.label + ": " : "";
+    const std::string prefix = several && !entry.label.empty() ? entry.label + ": " : "";
     std::vector<SceneObject> objects;
     if (entry.shape) {
       SceneObject o;
       o.mesh = entry.shape;
       objects.push_back(o);
+      out.stats.meshes += 1;
+      out.stats.instances += 1;
+      out.stats.triangles += entry.shape->indices.size() / 3;
+      out.stats.vertices += entry.shape->positions.size();
     } else {
       ImportOptions options = import_options;
       options.mesh.crease_angle_degrees =
@@ -159,7 +163,7 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
       options.light_intensity = s.light_intensity.value_or(options.light_intensity);
       options.require_triangles = !entry.geometry_optional;
       Expected<ImportedModel> model = import_model(entry.file, options);
-      if (!model) return Status::error(entry.label + ": " + model.message());
+      if (!model) return Status::error(entry.label.empty() ? model.message() : entry.label + ": " + model.message());
       objects = std::move(model->objects);
       for (const std::string& w : model->warnings) out.warnings.push_back(prefix + w);
       for (const std::string& n : model->notes) out.notes.push_back(prefix + n);
@@ -242,7 +246,8 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
     if (view) {
       out.view = *view;
       out.view_from_file = true;
-      out.camera_source = "camera '" + file_camera->name + "' of " + file_camera_owner;
+      out.camera_source = "the camera '" + file_camera->name + "' of " +
+                          (file_camera_owner.empty() ? std::string("the file") : file_camera_owner);
     }
   }
   if (out.camera_source.empty()) {

@@ -36,7 +36,7 @@ struct MaterialOverride {
 struct ModelEntry {
   std::string file;                    // a model file, or
   std::shared_ptr<const Mesh> shape;   // a built-in shape (scene files)
-  std::string label;                   // names the entry in messages (the file, "/models/2", ...)
+  std::string label;                   // names the entry in messages ("/models/2 (a.obj)"); may be empty
   glm::mat4 transform{1.0f};           // world_from_model, applied after `fit_radius`
   // Moves the model's bounding sphere to the origin and scales it to this radius first.
   std::optional<float> fit_radius;

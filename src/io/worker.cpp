@@ -36,8 +36,12 @@ void write_all(int fd, const char* data, std::size_t size) {
   }
 }
 
-[[noreturn]] void run_child(const WorkerJob& job, const WorkerLimits& limits, int fd) {
-  WorkerChannel channel(fd);
+[[noreturn]] void run_child(const WorkerJob& job, const WorkerLimits& limits, int fd, int output_fd) {
+  const int saved_stdout = ::dup(STDOUT_FILENO);
+  ::dup2(output_fd, STDOUT_FILENO);
+  ::dup2(output_fd, STDERR_FILENO);
+  ::close(output_fd);
+  WorkerChannel channel(fd, saved_stdout);
   int code = 1;
   if (limits.memory_bytes > 0 && address_space_limit_available()) {
     const std::uint64_t now = virtual_bytes(::getpid());
@@ -65,6 +69,14 @@ void write_all(int fd, const char* data, std::size_t size) {
 
 }  // namespace
 
+void WorkerChannel::restore_stdout() {
+  if (saved_stdout_ < 0) return;
+  std::fflush(stdout);
+  ::dup2(saved_stdout_, STDOUT_FILENO);
+  ::close(saved_stdout_);
+  saved_stdout_ = -1;
+}
+
 void WorkerChannel::send(char kind, std::string_view text) {
   std::string line;
   line.reserve(text.size() + 3);
@@ -89,11 +101,60 @@ std::string describe_signal(int signal) {
   }
 }
 
+namespace {
+
+// Reads what arrived on the two pipes into `pending` and hands out the complete lines: the
+// message pipe's as (kind, text), the output pipe's as ('O', line).
+struct Inbox {
+  int fd[2] = {-1, -1};  // 0: messages, 1: the child's stdout and stderr
+  std::string pending[2];
+
+  bool open() const { return fd[0] >= 0 || fd[1] >= 0; }
+
+  void deliver(int which, const WorkerMessageSink& sink, bool flush) {
+    std::string& text = pending[which];
+    std::size_t newline;
+    while ((newline = text.find('\n')) != std::string::npos || (flush && !text.empty())) {
+      const std::string line = text.substr(0, newline);
+      text.erase(0, newline == std::string::npos ? text.size() : newline + 1);
+      if (!sink) continue;
+      if (which == 1) sink('O', line);
+      else if (line.size() >= 2) sink(line[0], line.substr(2));
+    }
+  }
+
+  // Waits up to `timeout_ms` for data; reads what there is.
+  void poll_once(int timeout_ms, const WorkerMessageSink& sink) {
+    pollfd p[2] = {{fd[0], POLLIN, 0}, {fd[1], POLLIN, 0}};
+    if (::poll(p, 2, timeout_ms) <= 0) return;
+    for (int i = 0; i < 2; ++i) {
+      if (fd[i] < 0 || !(p[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buffer[4096];
+      const ssize_t n = ::read(fd[i], buffer, sizeof buffer);
+      if (n > 0) {
+        pending[i].append(buffer, std::size_t(n));
+        deliver(i, sink, false);
+      } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
+        ::close(fd[i]);
+        fd[i] = -1;
+      }
+    }
+  }
+};
+
+}  // namespace
+
 WorkerResult run_in_worker(const WorkerJob& job, const WorkerLimits& limits, const WorkerMessageSink& sink) {
   WorkerResult result;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
+  int messages[2], output[2];
+  if (::pipe2(messages, O_CLOEXEC) != 0) {
     result.error = std::string("cannot create a pipe: ") + std::strerror(errno);
+    return result;
+  }
+  if (::pipe2(output, O_CLOEXEC) != 0) {
+    result.error = std::string("cannot create a pipe: ") + std::strerror(errno);
+    ::close(messages[0]);
+    ::close(messages[1]);
     return result;
   }
   std::fflush(stdout);
@@ -101,45 +162,30 @@ WorkerResult run_in_worker(const WorkerJob& job, const WorkerLimits& limits, con
   const pid_t pid = ::fork();
   if (pid < 0) {
     result.error = std::string("cannot start a worker process: ") + std::strerror(errno);
-    ::close(fds[0]);
-    ::close(fds[1]);
+    for (int fd : {messages[0], messages[1], output[0], output[1]}) ::close(fd);
     return result;
   }
   if (pid == 0) {
-    ::close(fds[0]);
-    run_child(job, limits, fds[1]);
+    ::close(messages[0]);
+    ::close(output[0]);
+    run_child(job, limits, messages[1], output[1]);
   }
-  ::close(fds[1]);
+  ::close(messages[1]);
+  ::close(output[1]);
   result.pid = int(pid);
 
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t baseline = resident_bytes(pid);
-  std::string pending;
-  bool open = true;
+  Inbox inbox;
+  inbox.fd[0] = messages[0];
+  inbox.fd[1] = output[0];
   bool killed_for_memory = false, killed_for_time = false;
   int status = 0;
   for (;;) {
-    if (open) {
-      pollfd p{fds[0], POLLIN, 0};
-      const int ready = ::poll(&p, 1, kWatchIntervalMs);
-      if (ready > 0) {
-        char buffer[4096];
-        const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-        if (n > 0) {
-          pending.append(buffer, std::size_t(n));
-          std::size_t newline;
-          while ((newline = pending.find('\n')) != std::string::npos) {
-            const std::string line = pending.substr(0, newline);
-            pending.erase(0, newline + 1);
-            if (line.size() >= 2 && sink) sink(line[0], line.substr(2));
-          }
-        } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
-          open = false;
-        }
-      }
-    } else {
+    if (inbox.open())
+      inbox.poll_once(kWatchIntervalMs, sink);
+    else
       ::usleep(kWatchIntervalMs * 1000);
-    }
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
     const std::uint64_t resident = resident_bytes(pid);
@@ -155,19 +201,13 @@ WorkerResult run_in_worker(const WorkerJob& job, const WorkerLimits& limits, con
       ::kill(pid, SIGKILL);
     }
   }
-  // Messages written just before the exit.
-  if (open) {
-    char buffer[4096];
-    ssize_t n;
-    while ((n = ::read(fds[0], buffer, sizeof buffer)) > 0) pending.append(buffer, std::size_t(n));
-  }
-  ::close(fds[0]);
-  std::size_t newline;
-  while ((newline = pending.find('\n')) != std::string::npos) {
-    const std::string line = pending.substr(0, newline);
-    pending.erase(0, newline + 1);
-    if (line.size() >= 2 && sink) sink(line[0], line.substr(2));
-  }
+  // What was written just before the exit (the pipes are at their end once the child is gone,
+  // unless a grandchild holds them: then stop after a last look).
+  for (int i = 0; i < 100 && inbox.open(); ++i) inbox.poll_once(0, sink);
+  for (int fd : inbox.fd)
+    if (fd >= 0) ::close(fd);
+  inbox.deliver(0, sink, true);
+  inbox.deliver(1, sink, true);
 
   if (killed_for_memory) {
     result.end = WorkerEnd::OutOfMemory;

@@ -19,13 +19,19 @@ struct WorkerLimits {
 };
 
 // The child's side: one message is one line of `kind` and text (newlines become spaces).
+// Whatever else the child writes to its stdout and stderr (libraries print: Assimp's OpenGEX
+// parser, sanitizer reports) reaches the parent as messages of kind 'O', one per line, so that
+// it cannot break the one-line-per-error promise; restore_stdout() gives the job its real
+// stdout back (to write a PNG there).
 class WorkerChannel {
 public:
-  explicit WorkerChannel(int fd) : fd_(fd) {}
+  WorkerChannel(int fd, int saved_stdout) : fd_(fd), saved_stdout_(saved_stdout) {}
   void send(char kind, std::string_view text);
+  void restore_stdout();
 
 private:
   int fd_;
+  int saved_stdout_;
 };
 
 enum class WorkerEnd {

@@ -23,7 +23,7 @@ Mesh make_sphere(float radius, int slices, int stacks) {
     const float v = float(j) / float(stacks);
     const float phi = v * kPi;  // from the north pole
     for (int i = 0; i <= slices; ++i) {
-      const float theta = float(i) / float(slices) * kTau;
+      const float theta = float(i % slices) / float(slices) * kTau;  // the seam closes exactly
       const glm::vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi), -std::sin(phi) * std::sin(theta));
       m.normals.push_back(n);
       m.positions.push_back(radius * n);
@@ -86,10 +86,10 @@ Mesh make_torus(float R, float r, int major, int minor) {
   major = std::max(major, 3);
   minor = std::max(minor, 3);
   for (int j = 0; j <= major; ++j) {
-    const float u = float(j) / float(major) * kTau;
+    const float u = float(j % major) / float(major) * kTau;
     const glm::vec3 centre(R * std::cos(u), 0.0f, -R * std::sin(u));
     for (int i = 0; i <= minor; ++i) {
-      const float v = float(i) / float(minor) * kTau;
+      const float v = float(i % minor) / float(minor) * kTau;
       const glm::vec3 n(std::cos(v) * std::cos(u), std::sin(v), -std::cos(v) * std::sin(u));
       m.normals.push_back(n);
       m.positions.push_back(centre + r * n);
@@ -109,7 +109,7 @@ Mesh make_cylinder(float radius, float height, int segments) {
   segments = std::max(segments, 3);
   const float h = height * 0.5f;
   for (int i = 0; i <= segments; ++i) {
-    const float t = float(i) / float(segments) * kTau;
+    const float t = float(i % segments) / float(segments) * kTau;
     const glm::vec3 n(std::cos(t), 0.0f, -std::sin(t));
     m.positions.push_back(radius * n + glm::vec3(0, -h, 0));
     m.normals.push_back(n);
@@ -127,7 +127,7 @@ Mesh make_cylinder(float radius, float height, int segments) {
     m.positions.push_back({0.0f, y, 0.0f});
     m.normals.push_back(n);
     for (int i = 0; i <= segments; ++i) {
-      const float t = float(i) / float(segments) * kTau;
+      const float t = float(i % segments) / float(segments) * kTau;
       m.positions.push_back({radius * std::cos(t), y, -radius * std::sin(t)});
       m.normals.push_back(n);
     }

@@ -17,7 +17,8 @@ std::int32_t snap(double window) {
   // Round to nearest 1/256 pixel. The guard band keeps |window| < 2^15.
   double s = std::nearbyint(window * kSubpixels);
   if (!(s == s)) s = 0.0;  // NaN (callers reject non-finite vertices; this keeps the cast defined)
-  s = std::clamp(s, -double(1 << 30), double(1 << 30));
+  // 2^29 keeps differences of two coordinates within int32 (edge coefficients a, b).
+  s = std::clamp(s, -double(1 << 29), double(1 << 29));
   return static_cast<std::int32_t>(s);
 }
 

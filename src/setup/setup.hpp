@@ -97,7 +97,7 @@ struct TriangleSetup : SetupHeader {
   const float* attributes;
 };
 
-// Sets up one (clipped) triangle; returns nullptr when it covers no pixel centre, is culled or
+// Sets up one (clipped) triangle; returns nullptr when its bounding box holds no pixel centre, it is culled or
 // has zero area. `provoking` is the varyings of the vertex whose colour a Flat triangle takes.
 // `stats_culled` is incremented for culled and zero-area triangles.
 // A line segment, rasterized by the diamond-exit rule in its common form: along the major
