@@ -7,6 +7,8 @@ set -eu
 build=$1
 work=$2
 here=$3
+# Extra compile and link flags for the consumers (the sanitizer build sets them).
+flags=${SHADE_CONSUMER_FLAGS:-}
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
@@ -17,7 +19,7 @@ PKG_CONFIG_PATH=$(dirname "$pc")
 export PKG_CONFIG_PATH
 libdir=$(pkg-config --variable=libdir shadegl)
 # shellcheck disable=SC2046
-cc "$here/install_probe.c" -o "$work/probe_pkgconfig" $(pkg-config --cflags --libs shadegl) -Wl,-rpath,"$libdir"
+cc $flags "$here/install_probe.c" -o "$work/probe_pkgconfig" $(pkg-config --cflags --libs shadegl) -Wl,-rpath,"$libdir"
 "$work/probe_pkgconfig"
 
 mkdir -p "$work/consumer"
@@ -52,7 +54,8 @@ add_executable(probe_cpp probe.cpp)
 target_link_libraries(probe_cpp PRIVATE shade::shade)
 CMAKE
 cmake -S "$work/consumer" -B "$work/consumer/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/consumer.log"
+  -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$work/consumer.log"
 cmake --build "$work/consumer/build" >> "$work/consumer.log"
 "$work/consumer/build/probe_gl"
 "$work/consumer/build/probe_gl_static"
