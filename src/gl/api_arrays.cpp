@@ -7,7 +7,10 @@
 
 #include "primitive.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <span>
 
 using namespace shade::gl;
 
@@ -107,6 +110,100 @@ bool check_draw(Context& c, GLenum mode, GLsizei count, const char* where) {
     set_error(c, GL_INVALID_VALUE, where);
     return false;
   }
+  return true;
+}
+
+// Client arrays straight into one DrawCall, the path of glDrawArrays and glDrawElements outside
+// display lists: float arrays of the renderer's layouts are read in place, other types are
+// converted once per vertex of the range the elements use (not once per element, as the
+// immediate path would). The current attributes stand in for disabled normal and colour
+// arrays and are left unchanged, as the immediate path leaves them (see CurrentAttributes).
+// Returns false when the immediate path must draw instead: polygon modes other than GL_FILL,
+// or elements so sparse that their vertex range is much larger than their count.
+static_assert(alignof(glm::vec3) == alignof(float) && alignof(glm::vec4) == alignof(float));
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec4) == 4 * sizeof(float));
+
+bool packed_floats(const ClientArray& a, int size) {
+  return a.type == GL_FLOAT && a.size == size && (a.stride == 0 || a.stride == GLsizei(size * sizeof(float)));
+}
+
+template <class Vec>
+std::span<const Vec> in_place(const ClientArray& a, std::uint64_t first, std::uint64_t n) {
+  return {reinterpret_cast<const Vec*>(static_cast<const float*>(a.pointer)) + first, std::size_t(n)};
+}
+
+bool draw_direct(Context& c, GLenum mode, GLsizei count, GLint first, GLenum index_type, const void* indices) {
+  if (c.polygon_mode_front != GL_FILL || c.polygon_mode_back != GL_FILL) return false;
+  if (count == 0 || c.viewport_width == 0 || c.viewport_height == 0) return true;
+  // The vertex range [lo, hi] the elements use.
+  std::uint64_t lo = std::uint64_t(first), hi = std::uint64_t(first) + std::uint64_t(count) - 1;
+  if (indices != nullptr) {
+    lo = ~std::uint64_t(0);
+    hi = 0;
+    for (GLsizei k = 0; k < count; ++k) {
+      const std::uint64_t i = read_index(index_type, indices, k);
+      lo = std::min(lo, i);
+      hi = std::max(hi, i);
+    }
+  }
+  const std::uint64_t n = hi - lo + 1;
+  if (n > 4 * std::uint64_t(count) + 4096) return false;
+  if (!ensure_framebuffer(c)) return true;
+
+  // Primitive assembly over the element sequence, then element -> vertex of the range. A
+  // GL_UNSIGNED_INT triangle list starting at vertex 0 is its own index list.
+  shade::DrawCall call = draw_state(c);
+  c.scratch_indices.clear();
+  call.primitive = assemble(mode, std::uint32_t(count), c.scratch_indices);
+  if (c.scratch_indices.empty()) return true;
+  if (mode == GL_TRIANGLES && index_type == GL_UNSIGNED_INT && indices != nullptr && lo == 0) {
+    call.indices = {static_cast<const std::uint32_t*>(indices), c.scratch_indices.size()};
+  } else {
+    for (std::uint32_t& k : c.scratch_indices)
+      k = std::uint32_t((indices ? read_index(index_type, indices, GLsizei(k)) : std::uint64_t(first) + k) - lo);
+    call.indices = c.scratch_indices;
+  }
+
+  call.positions = {};
+  call.positions3 = {};
+  if (packed_floats(c.vertex_array, 3)) {
+    call.positions3 = in_place<glm::vec3>(c.vertex_array, lo, n);
+  } else if (packed_floats(c.vertex_array, 4)) {
+    call.positions = in_place<glm::vec4>(c.vertex_array, lo, n);
+  } else {
+    c.scratch_positions.resize(std::size_t(n));
+    for (std::uint64_t i = 0; i < n; ++i)
+      c.scratch_positions[std::size_t(i)] = read_element(c.vertex_array, GLint(lo + i), false, glm::vec4(0, 0, 0, 1));
+    call.positions = c.scratch_positions;
+  }
+  call.normals = {};
+  call.normal = c.current_normal;
+  if (usable(c.normal_array)) {
+    if (packed_floats(c.normal_array, 3)) {
+      call.normals = in_place<glm::vec3>(c.normal_array, lo, n);
+    } else {
+      c.scratch_normals.resize(std::size_t(n));
+      for (std::uint64_t i = 0; i < n; ++i)
+        c.scratch_normals[std::size_t(i)] =
+            glm::vec3(read_element(c.normal_array, GLint(lo + i), true, glm::vec4(0.0f)));
+      call.normals = c.scratch_normals;
+    }
+  }
+  call.colors = {};
+  call.color = c.current_color;
+  if (usable(c.color_array)) {
+    if (packed_floats(c.color_array, 4)) {
+      call.colors = in_place<glm::vec4>(c.color_array, lo, n);
+    } else {
+      c.scratch_colors.resize(std::size_t(n));
+      for (std::uint64_t i = 0; i < n; ++i)
+        c.scratch_colors[std::size_t(i)] = read_element(c.color_array, GLint(lo + i), true, glm::vec4(0, 0, 0, 1));
+      call.colors = c.scratch_colors;
+    }
+  }
+  call.front_materials = {};
+  call.back_materials = {};
+  submit_draw(c, call);
   return true;
 }
 
@@ -258,6 +355,7 @@ GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     if (!c->compile_and_execute) return;
   }
   if (!check_draw(*c, mode, count, "glDrawArrays") || !usable(c->vertex_array)) return;
+  if (draw_direct(*c, mode, count, first, GL_UNSIGNED_INT, nullptr)) return;
   const CurrentAttributes saved(*c);
   immediate_begin(*c, mode);
   for (GLsizei k = 0; k < count; ++k) emit_index(*c, first + k);
@@ -287,6 +385,7 @@ GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, co
   if (!check_draw(*c, mode, count, "glDrawElements")) return;
   if (!type_ok) return set_error(*c, GL_INVALID_ENUM, "glDrawElements");
   if (indices == nullptr || !usable(c->vertex_array)) return;
+  if (draw_direct(*c, mode, count, 0, type, indices)) return;
   const CurrentAttributes saved(*c);
   immediate_begin(*c, mode);
   for (GLsizei k = 0; k < count; ++k) emit_index(*c, GLint(read_index(type, indices, k)));

@@ -227,9 +227,6 @@ void track_color_material(Context& c) {
   if (c.color_material_face != GL_FRONT) apply_tracked(c.back_material, c.color_material_mode, c.current_color);
 }
 
-namespace {
-
-// The DrawCall state common to every draw of the context (all but primitive and indices).
 DrawCall draw_state(Context& c) {
   DrawCall call;
   call.positions = c.scratch_positions;
@@ -272,13 +269,19 @@ DrawCall draw_state(Context& c) {
   return call;
 }
 
+void submit_draw(Context& c, const DrawCall& call) {
+  c.shadow_dirty = true;
+  const Status s = c.renderer.draw(*c.framebuffer, call);
+  if (!s && debug_enabled()) std::fprintf(stderr, "shadegl: draw skipped: %s\n", s.message().c_str());
+}
+
+namespace {
+
 void submit(Context& c, DrawCall call, Primitive primitive, const std::vector<std::uint32_t>& indices) {
   if (indices.empty()) return;
   call.primitive = primitive;
   call.indices = indices;
-  c.shadow_dirty = true;
-  const Status s = c.renderer.draw(*c.framebuffer, call);
-  if (!s && debug_enabled()) std::fprintf(stderr, "shadegl: draw skipped: %s\n", s.message().c_str());
+  submit_draw(c, call);
 }
 
 // glPolygonMode other than GL_FILL (GL 2.1 section 3.5.4): each polygon is culled and takes the

@@ -231,6 +231,11 @@ bool ensure_framebuffer(Context& c);
 void finish(Context& c);
 // Draws the vertices of one glBegin/glEnd (or array draw) held in c.vertices.
 void draw_vertices(Context& c, GLenum mode);
+// The DrawCall state common to every draw of the context: its streams are the scratch streams
+// draw_vertices fills, its primitive and indices are left for the caller to set.
+DrawCall draw_state(Context& c);
+// Hands a complete DrawCall to the renderer (the framebuffer is bound already).
+void submit_draw(Context& c, const DrawCall& call);
 // Clears per glClear's mask with the current clear values, scissor and masks.
 void clear_buffers(Context& c, GLbitfield mask);
 
