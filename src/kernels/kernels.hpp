@@ -73,10 +73,13 @@ struct KernelTarget {
 };
 
 // One tile; `winners` holds 64 x 64 int32 (row-major, tile-relative): 0 for none, else the
-// winner_id of the deferred triangle that last wrote the pixel. Writing kernels clear it.
+// winner_id of the deferred triangle that last wrote the pixel. Kernels that write a colour
+// clear a pixel's entry when `winners_live` (some entry may be non-zero); when it is 0 every
+// entry is 0 and they leave the array alone.
 struct KernelTile {
   std::int32_t x, y, width, height;
   std::int32_t* winners;
+  std::int32_t winners_live = 1;
 };
 
 using RasterTriangleFn = void (*)(const TriangleSetup& t, const KernelRasterState& state, const KernelTile& tile,

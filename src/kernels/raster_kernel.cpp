@@ -1,5 +1,6 @@
-// raster_triangle: coverage, depth test and colour of one triangle inside one tile, a vector
-// of pixels of a row at a time (compiled once per instruction set). Bit-identical to the
+// raster_triangle: coverage, depth test and colour of one triangle inside one tile, a block of
+// pixels at a time (one row of 16, 8 or 4, or 2 or 4 rows of a narrower block, whichever
+// covers the triangle in fewest; compiled once per instruction set). Bit-identical to the
 // scalar tiled path (raster/raster.cpp): the same reduced edge equations, the same plane and
 // colour arithmetic in the same order; the tests compare them.
 // Numbers: reduced edge values in int32 (an edge that crosses the tile stays below 2^30 in it,
@@ -30,106 +31,98 @@ inline vi unorm8(vf c) {
   return to_int_trunc(c * 255.0f + 0.5f);
 }
 
-}  // namespace
+// The edges that cross the triangle's rectangle in the tile: value at the rectangle's origin
+// (rx0, ry0) and steps per pixel, int32.
+struct ActiveEdges {
+  int count = 0;
+  std::int32_t e0[3], a[3], b[3];
+};
 
-void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
-                     const KernelTarget& target, std::int32_t winner_id) {
-  const std::int32_t rx0 = t.x0 > tile.x ? t.x0 : tile.x;
-  const std::int32_t ry0 = t.y0 > tile.y ? t.y0 : tile.y;
-  const std::int32_t rx1 = t.x1 < tile.x + tile.width ? t.x1 : tile.x + tile.width;
-  const std::int32_t ry1 = t.y1 < tile.y + tile.height ? t.y1 : tile.y + tile.height;
-  if (rx0 >= rx1 || ry0 >= ry1) return;
+// What stays the same over a triangle's blocks.
+struct Span {
+  std::int32_t rx0, ry0, rx1, ry1;  // the pixels to draw, inside the tile
+  vi flat;                          // the packed flat colour (kRasterFlat)
+};
 
-  // Chunks start at multiples of kLanes inside the tile, so a vector never reaches into the
-  // neighbouring tile (another thread's pixels).
-  const std::int32_t xs = tile.x + ((rx0 - tile.x) / kLanes) * kLanes;
-  // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped.
-  std::int32_t row_e[3], step_a[3], step_b[3];
-  int active = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::int64_t a = t.a[k], b = t.b[k];
-    const std::int64_t e0 = t.c[k] + a * rx0 + b * ry0;
-    const std::int64_t w = rx1 - 1 - rx0, h = ry1 - 1 - ry0;
-    const std::int64_t emax = e0 + (a > 0 ? a * w : 0) + (b > 0 ? b * h : 0);
-    const std::int64_t emin = e0 + (a < 0 ? a * w : 0) + (b < 0 ? b * h : 0);
-    if (emax <= 0) return;
-    if (emin > 0) continue;
-    row_e[active] = std::int32_t(e0 + a * (xs - rx0));
-    step_a[active] = std::int32_t(a);
-    step_b[active] = std::int32_t(b);
-    ++active;
+// The rectangle in blocks of BW x (kLanes / BW) pixels, left to right, bottom to top. A block
+// starts at its first pixel (unaligned loads), but never reaches past the tile's right edge into
+// the next tile, which another thread owns: the last block of a row moves left to end at the
+// tile's edge and masks the lanes the block before it drew. Rows past the rectangle are neither
+// read nor written. Only in a tile narrower than a block (the last tile column of a narrow
+// framebuffer) can lanes fall outside the framebuffer; those blocks go lane by lane.
+template <int BW>
+void raster_blocks(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
+                   const KernelTarget& target, std::int32_t winner_id, const ActiveEdges& ed, const Span& sp) {
+  constexpr int BH = kLanes / BW;
+  vi col, row;
+  for (int i = 0; i < kLanes; ++i) {
+    col[i] = i % BW;
+    row[i] = i / BW;
   }
-  const vi lanes_i = lane_index_i();
-  const vf lanes_f = lane_index();
-  vi lane_step[3];
-  for (int k = 0; k < active; ++k) lane_step[k] = lanes_i * step_a[k];
-
-  // Colour constants.
-  vi flat = splat_i(0);
-  if (rs.mode == kRasterFlat) {
-    const float* f = &t.flat_color.x;
-    std::int32_t packed = 0;
-    for (int c = 0; c < 4; ++c) {
-      float v = f[c];
-      v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-      packed |= std::int32_t(static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c));
-    }
-    flat = splat_i(packed);
-  }
+  vi lane_edge[3];
+  for (int k = 0; k < ed.count; ++k) lane_edge[k] = col * ed.a[k] + row * ed.b[k];
   const vi keep_mask = splat_i(std::int32_t(~rs.color_mask));
   const vi write_mask = splat_i(std::int32_t(rs.color_mask));
   const float* at = t.attributes;
+  const std::int32_t tile_x1 = tile.x + tile.width;
+  const std::ptrdiff_t color_stride = target.color_stride / 4;  // RGBA8 pixels
+  const bool deferred = rs.mode == kRasterDeferred;
 
-  for (std::int32_t y = ry0; y < ry1; ++y) {
-    vi e[3];
-    for (int k = 0; k < active; ++k) e[k] = row_e[k] + lane_step[k];
-    const float fy = float(y - t.y0);
+  for (std::int32_t y = sp.ry0; y < sp.ry1; y += BH) {
+    const int rows = sp.ry1 - y < BH ? sp.ry1 - y : BH;
+    const vi py = row + y;
+    const vi rows_in = py < sp.ry1;
+    const vf fy = to_float(py - t.y0);
     float* depth_row = target.depth + std::ptrdiff_t(target.width) * y;
-    std::uint8_t* color_row = target.color + target.color_stride * y;
+    std::int32_t* color_row = reinterpret_cast<std::int32_t*>(target.color + target.color_stride * y);
     std::int32_t* win_row = tile.winners + (y - tile.y) * 64;
-    for (std::int32_t x = xs; x < rx1; x += kLanes) {
-      const vi px = lanes_i + x;
-      vi mask = (px >= rx0) & (px < rx1);
-      for (int k = 0; k < active; ++k) {
-        mask &= e[k] > 0;
-        e[k] += step_a[k] * kLanes;
+    for (std::int32_t x = sp.rx0; x < sp.rx1; x += BW) {
+      std::int32_t bx = x;
+      if (bx + BW > tile_x1 && tile.width >= BW) bx = tile_x1 - BW;
+      const vi px = col + bx;
+      vi mask = rows_in & (px >= x) & (px < sp.rx1);
+      for (int k = 0; k < ed.count; ++k) {
+        const std::int32_t base = ed.e0[k] + ed.a[k] * (bx - sp.rx0) + ed.b[k] * (y - sp.ry0);
+        mask &= (lane_edge[k] + base) > 0;
       }
       if (!any(mask)) continue;
-      const bool full = x + kLanes <= target.width;
-      const vf fx = lanes_f + float(x - t.x0);
+      const bool full = bx + BW <= target.width;
+      const vf fx = to_float(px - t.x0);
       // Depth (the scalar path's plane evaluation: c + dx * fx + dy * fy).
       if (rs.depth_test) {
         const vf z = t.z.c + t.z.dx * fx + t.z.dy * fy;
         const vf zc = select(z > rs.depth_min, select(z < rs.depth_max, z, splat(rs.depth_max)), splat(rs.depth_min));
+        float* dp = depth_row + bx;
         vf stored;
         if (full) {
-          stored = load(depth_row + x);
+          stored = load_rows<BW>(dp, target.width, rows);
         } else {
-          for (int i = 0; i < kLanes; ++i) stored[i] = x + i < target.width ? depth_row[x + i] : 0.0f;
+          for (int i = 0; i < kLanes; ++i)
+            stored[i] = mask[i] ? dp[std::ptrdiff_t(row[i]) * target.width + col[i]] : 0.0f;
         }
         mask &= depth_compare(rs.depth_func, zc, stored);
         if (!any(mask)) continue;
         if (rs.depth_write) {
           const vf nz = select(mask, zc, stored);
           if (full) {
-            store(depth_row + x, nz);
+            store_rows<BW>(dp, target.width, rows, nz);
           } else {
             for (int i = 0; i < kLanes; ++i)
-              if (mask[i]) depth_row[x + i] = nz[i];
+              if (mask[i]) dp[std::ptrdiff_t(row[i]) * target.width + col[i]] = nz[i];
           }
         }
       }
       if (rs.mode == kRasterDepthOnly) continue;
-      // Tile-relative lanes [x - tile.x, ...) are inside the tile's 64 columns (chunks start at
-      // multiples of kLanes from tile.x and 64 is a multiple of kLanes).
-      std::int32_t* win = win_row + (x - tile.x);
-      if (rs.mode == kRasterDeferred) {
-        store_i(win, select_i(mask, splat_i(winner_id), load_i(win)));
+      // Winners: 64 int32 a tile row; the block's lanes are inside the tile's rows and columns
+      // (or, in a narrow last tile, inside the row's 64 entries).
+      std::int32_t* win = win_row + (bx - tile.x);
+      if (deferred) {
+        store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(winner_id), load_rows_i<BW>(win, 64, rows)));
         continue;
       }
       vi rgba;
       if (rs.mode == kRasterFlat) {
-        rgba = flat;
+        rgba = sp.flat;
       } else {
         const vf r = 1.0f / (t.inv_w.c + t.inv_w.dx * fx + t.inv_w.dy * fy);
         const vf b1 = (t.bw1.c + t.bw1.dx * fx + t.bw1.dy * fy) * r;
@@ -140,26 +133,85 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
           rgba |= unorm8(v) << (8 * c);
         }
       }
-      store_i(win, select_i(mask, splat_i(0), load_i(win)));
-      std::uint8_t* dst = color_row + 4 * std::ptrdiff_t(x);
+      // A written pixel is no deferred triangle's any more.
+      if (tile.winners_live)
+        store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(0), load_rows_i<BW>(win, 64, rows)));
+      std::int32_t* dst = color_row + bx;
       if (full) {
-        vi old;
-        std::memcpy(&old, dst, sizeof old);
+        const vi old = load_rows_i<BW>(dst, color_stride, rows);
         const vi merged = (rgba & write_mask) | (old & keep_mask);
-        const vi out = select_i(mask, merged, old);
-        std::memcpy(dst, &out, sizeof out);
+        store_rows_i<BW>(dst, color_stride, rows, select_i(mask, merged, old));
       } else {
         for (int i = 0; i < kLanes; ++i) {
           if (!mask[i]) continue;
+          std::uint8_t* p = reinterpret_cast<std::uint8_t*>(dst + std::ptrdiff_t(row[i]) * color_stride + col[i]);
           std::int32_t old;
-          std::memcpy(&old, dst + 4 * i, 4);
+          std::memcpy(&old, p, 4);
           const std::int32_t merged = (rgba[i] & std::int32_t(rs.color_mask)) | (old & ~std::int32_t(rs.color_mask));
-          std::memcpy(dst + 4 * i, &merged, 4);
+          std::memcpy(p, &merged, 4);
         }
       }
     }
-    for (int k = 0; k < active; ++k) row_e[k] += step_b[k];
   }
+}
+
+// Blocks of BW columns for a w x h rectangle: ceil(w / BW) * ceil(h / (kLanes / BW)).
+constexpr int blocks(int w, int h, int bw) { return ((w + bw - 1) / bw) * ((h + kLanes / bw - 1) / (kLanes / bw)); }
+
+}  // namespace
+
+void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
+                     const KernelTarget& target, std::int32_t winner_id) {
+  Span sp;
+  sp.rx0 = t.x0 > tile.x ? t.x0 : tile.x;
+  sp.ry0 = t.y0 > tile.y ? t.y0 : tile.y;
+  sp.rx1 = t.x1 < tile.x + tile.width ? t.x1 : tile.x + tile.width;
+  sp.ry1 = t.y1 < tile.y + tile.height ? t.y1 : tile.y + tile.height;
+  if (sp.rx0 >= sp.rx1 || sp.ry0 >= sp.ry1) return;
+
+  // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped.
+  ActiveEdges ed;
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t a = t.a[k], b = t.b[k];
+    const std::int64_t e0 = t.c[k] + a * sp.rx0 + b * sp.ry0;
+    const std::int64_t w = sp.rx1 - 1 - sp.rx0, h = sp.ry1 - 1 - sp.ry0;
+    const std::int64_t emax = e0 + (a > 0 ? a * w : 0) + (b > 0 ? b * h : 0);
+    const std::int64_t emin = e0 + (a < 0 ? a * w : 0) + (b < 0 ? b * h : 0);
+    if (emax <= 0) return;
+    if (emin > 0) continue;
+    ed.e0[ed.count] = std::int32_t(e0);
+    ed.a[ed.count] = std::int32_t(a);
+    ed.b[ed.count] = std::int32_t(b);
+    ++ed.count;
+  }
+
+  sp.flat = splat_i(0);
+  if (rs.mode == kRasterFlat) {
+    const float* f = &t.flat_color.x;
+    std::int32_t packed = 0;
+    for (int c = 0; c < 4; ++c) {
+      float v = f[c];
+      v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+      packed |= std::int32_t(static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c));
+    }
+    sp.flat = splat_i(packed);
+  }
+
+  // The block shape with the fewest blocks (ties: the wider).
+  const int w = sp.rx1 - sp.rx0, h = sp.ry1 - sp.ry0;
+#if defined(__AVX512F__)
+  const int b16 = blocks(w, h, 16), b8 = blocks(w, h, 8), b4 = blocks(w, h, 4);
+  if (b16 <= b8 && b16 <= b4) return raster_blocks<16>(t, rs, tile, target, winner_id, ed, sp);
+  if (b8 <= b4) return raster_blocks<8>(t, rs, tile, target, winner_id, ed, sp);
+  return raster_blocks<4>(t, rs, tile, target, winner_id, ed, sp);
+#elif defined(__AVX__)
+  if (blocks(w, h, 8) <= blocks(w, h, 4)) return raster_blocks<8>(t, rs, tile, target, winner_id, ed, sp);
+  return raster_blocks<4>(t, rs, tile, target, winner_id, ed, sp);
+#else
+  (void)w;
+  (void)h;
+  return raster_blocks<kLanes>(t, rs, tile, target, winner_id, ed, sp);
+#endif
 }
 
 }  // namespace shade::detail::SHADE_ISA

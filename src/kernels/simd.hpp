@@ -100,6 +100,86 @@ inline unsigned bits(vi m) {
 }
 inline bool any(vi m) { return bits(m) != 0; }
 
+// Blocks of pixels: the lanes as BW columns by kLanes / BW rows, row r in lanes
+// [r * BW, (r + 1) * BW). load_rows reads `rows` rows of BW values, `stride` elements apart
+// (the other lanes are 0 and their memory is not touched); store_rows writes `rows` rows.
+template <int BW> inline vf load_rows(const float* p, std::ptrdiff_t stride, int rows) {
+  static_assert(kLanes % BW == 0);
+  if constexpr (BW == kLanes) {
+    (void)stride;
+    (void)rows;
+    return load(p);
+  } else {
+#if defined(__AVX512F__)
+    if constexpr (BW == 8) {
+      const __m256 lo = _mm256_loadu_ps(p);
+      const __m256 hi = rows > 1 ? _mm256_loadu_ps(p + stride) : _mm256_setzero_ps();
+      return reinterpret_cast<vf>(_mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1));
+    } else if constexpr (BW == 4) {
+      const __m128 z = _mm_setzero_ps();
+      const __m128 r0 = _mm_loadu_ps(p);
+      const __m128 r1 = rows > 1 ? _mm_loadu_ps(p + stride) : z;
+      const __m128 r2 = rows > 2 ? _mm_loadu_ps(p + 2 * stride) : z;
+      const __m128 r3 = rows > 3 ? _mm_loadu_ps(p + 3 * stride) : z;
+      __m512 v = _mm512_castps128_ps512(r0);
+      v = _mm512_insertf32x4(v, r1, 1);
+      v = _mm512_insertf32x4(v, r2, 2);
+      v = _mm512_insertf32x4(v, r3, 3);
+      return reinterpret_cast<vf>(v);
+    }
+#elif defined(__AVX__)
+    if constexpr (BW == 4) {
+      const __m128 r0 = _mm_loadu_ps(p);
+      const __m128 r1 = rows > 1 ? _mm_loadu_ps(p + stride) : _mm_setzero_ps();
+      return reinterpret_cast<vf>(_mm256_insertf128_ps(_mm256_castps128_ps256(r0), r1, 1));
+    }
+#endif
+    vf v{};
+    for (int r = 0; r < rows; ++r) std::memcpy(reinterpret_cast<float*>(&v) + r * BW, p + r * stride, BW * sizeof(float));
+    return v;
+  }
+}
+
+template <int BW> inline void store_rows(float* p, std::ptrdiff_t stride, int rows, vf v) {
+  if constexpr (BW == kLanes) {
+    (void)stride;
+    (void)rows;
+    store(p, v);
+  } else {
+#if defined(__AVX512F__)
+    const __m512 x = reinterpret_cast<__m512>(v);
+    if constexpr (BW == 8) {
+      _mm256_storeu_ps(p, _mm512_castps512_ps256(x));
+      if (rows > 1) _mm256_storeu_ps(p + stride, _mm512_extractf32x8_ps(x, 1));
+      return;
+    } else if constexpr (BW == 4) {
+      _mm_storeu_ps(p, _mm512_castps512_ps128(x));
+      if (rows > 1) _mm_storeu_ps(p + stride, _mm512_extractf32x4_ps(x, 1));
+      if (rows > 2) _mm_storeu_ps(p + 2 * stride, _mm512_extractf32x4_ps(x, 2));
+      if (rows > 3) _mm_storeu_ps(p + 3 * stride, _mm512_extractf32x4_ps(x, 3));
+      return;
+    }
+#elif defined(__AVX__)
+    if constexpr (BW == 4) {
+      const __m256 x = reinterpret_cast<__m256>(v);
+      _mm_storeu_ps(p, _mm256_castps256_ps128(x));
+      if (rows > 1) _mm_storeu_ps(p + stride, _mm256_extractf128_ps(x, 1));
+      return;
+    }
+#endif
+    for (int r = 0; r < rows; ++r) std::memcpy(p + r * stride, reinterpret_cast<const float*>(&v) + r * BW, BW * sizeof(float));
+  }
+}
+
+// The same for int32 lanes (RGBA8 pixels), bit for bit.
+template <int BW> inline vi load_rows_i(const std::int32_t* p, std::ptrdiff_t stride, int rows) {
+  float* f = reinterpret_cast<float*>(const_cast<std::int32_t*>(p));
+  return reinterpret_cast<vi>(load_rows<BW>(f, stride, rows));
+}
+template <int BW> inline void store_rows_i(std::int32_t* p, std::ptrdiff_t stride, int rows, vi v) {
+  store_rows<BW>(reinterpret_cast<float*>(p), stride, rows, reinterpret_cast<vf>(v));
+}
+
 // log2 for x > 0 (finite): exponent plus a polynomial in the mantissa, |error| < 1e-6.
 inline vf log2(vf x) {
   vi bits_x = reinterpret_cast<vi>(x);

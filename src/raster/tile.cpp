@@ -5,6 +5,7 @@
 #include "kernels/kernels.hpp"
 #include "raster/raster.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -106,9 +107,10 @@ private:
 
 }  // namespace
 
-void rasterize_tile(const std::vector<BinEntry>& bin, const Rect& tile, const FramebufferView& fb, TileScratch& s) {
+void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const DrawState*>& draws, const Rect& tile,
+                    const FramebufferView& fb, TileScratch& s) {
   const Kernels& k = kernels();
-  const KernelTile ktile{tile.x, tile.y, tile.width, tile.height, s.winners};
+  KernelTile ktile{tile.x, tile.y, tile.width, tile.height, s.winners, 0};
   const KernelTarget target{fb.color, fb.color_stride, fb.depth, fb.width};
   DeferredPhong deferred(tile, fb, s);
   s.arena.reset();
@@ -116,20 +118,35 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const Rect& tile, const Fr
   std::uint64_t culled = 0;  // binning counted these triangles already
   bool pending = false;
   bool winners_clean = false;
+  // The vertices of entries a few ahead are fetched while this one is drawn: a tile's
+  // triangles come from all over their draws' vertex arrays.
+  constexpr std::size_t kAhead = 6;
+  auto prefetch = [&](const BinEntry& e) {
+    if (e.prebuilt()) {
+      __builtin_prefetch(&e.setup());
+      return;
+    }
+    const DrawState& st = *draws[e.draw];
+    for (int j = 0; j < 3; ++j) {
+      const float* rec = st.vertices + std::size_t(e.v[j]) * std::size_t(st.vertex_stride);
+      __builtin_prefetch(st.windows + e.v[j]);
+      __builtin_prefetch(rec);
+      __builtin_prefetch(rec + st.vertex_stride - 1);  // a record may span two cache lines
+    }
+  };
+  for (std::size_t i = 0; i < std::min(kAhead, bin.size()); ++i) prefetch(bin[i]);
   for (std::size_t i = 0; i < bin.size(); ++i) {
+    if (i + kAhead < bin.size()) prefetch(bin[i + kAhead]);
     const BinEntry& e = bin[i];
     const SetupHeader* p;
     if (e.prebuilt()) {
       p = &e.setup();
     } else {
-      const DrawState& st = e.state();
-      const std::uint32_t* idx = st.indices ? st.indices + 3 * std::size_t(e.triangle) : nullptr;
-      std::uint32_t v[3];
-      for (int j = 0; j < 3; ++j) v[j] = idx ? idx[j] : 3 * e.triangle + std::uint32_t(j);
+      const DrawState& st = *draws[e.draw];
       const float* rec[3];
-      for (int j = 0; j < 3; ++j) rec[j] = st.vertices + std::size_t(v[j]) * std::size_t(st.vertex_stride);
-      p = setup_triangle(s.arena, st, st.windows[v[0]], st.windows[v[1]], st.windows[v[2]], rec[0], rec[1], rec[2],
-                         rec[2], culled);
+      for (int j = 0; j < 3; ++j) rec[j] = st.vertices + std::size_t(e.v[j]) * std::size_t(st.vertex_stride);
+      p = setup_triangle(s.arena, st, st.windows[e.v[0]], st.windows[e.v[1]], st.windows[e.v[2]], rec[0], rec[1],
+                         rec[2], rec[2], culled);
       if (!p) continue;
     }
     const DrawState& st = *p->state;
@@ -140,6 +157,7 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const Rect& tile, const Fr
       }
       const auto& t = static_cast<const TriangleSetup&>(*p);
       s.setups[i] = &t;
+      ktile.winners_live = pending ? 1 : 0;
       k.raster_triangle(t, st.raster, ktile, target, std::int32_t(i + 1));
       pending |= st.raster.mode == kRasterDeferred;
       continue;

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <random>
 #include <vector>
 
@@ -128,7 +129,9 @@ TEST(Kernels, LightPointsMatchesTheScalarEquation) {
 TEST(Kernels, RasterTriangleMatchesTheScalarTiledPath) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-0.2f, 1.2f), z(-1.0f, 1.0f), c01(0.0f, 1.0f);
-  const int W = 150, H = 97;  // not multiples of the tile or of any lane count
+  // Sizes that are not multiples of the tile or of any lane count; in the second the last tile
+  // column is 3 pixels wide, narrower than any block, so blocks there go lane by lane.
+  for (const auto& [W, H] : {std::pair{150, 97}, std::pair{67, 70}})
   for (const Kernels* k : available()) {
     for (int mode = 0; mode < 3; ++mode) {
       const CompareFunc func = mode == 2 ? CompareFunc::LessEqual : CompareFunc::Less;
@@ -173,8 +176,8 @@ TEST(Kernels, RasterTriangleMatchesTheScalarTiledPath) {
             k->raster_triangle(*t, st.raster, ktile, kt, 0);
           }
       }
-      ASSERT_EQ(0, std::memcmp(color_a.data(), color_b.data(), color_a.size())) << k->isa << " mode " << mode;
-      ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), depth_a.size() * sizeof(float))) << k->isa << " mode " << mode;
+      ASSERT_EQ(0, std::memcmp(color_a.data(), color_b.data(), color_a.size())) << k->isa << " mode " << mode << " " << W << "x" << H;
+      ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), depth_a.size() * sizeof(float))) << k->isa << " mode " << mode << " " << W << "x" << H;
       // Something was drawn.
       EXPECT_NE(std::count(depth_a.begin(), depth_a.end(), 1.0f), std::ptrdiff_t(depth_a.size()));
     }
