@@ -18,6 +18,7 @@ void TileBins::resize(int width, int height) {
 
 void TileBins::clear() {
   for (auto& b : bins_) b.clear();
+  draws_.clear();
   entries_ = 0;
 }
 
@@ -45,17 +46,17 @@ void TileBins::add(const SetupHeader* t) {
     for (int tx = tx0; tx <= tx1; ++tx) {
       const int index = ty * cols_ + tx;
       if (test && !may_cover(*static_cast<const TriangleSetup*>(t), tile_rect(index))) continue;
-      bins_[std::size_t(index)].push_back(BinEntry{t, BinEntry::kPrebuilt});
+      bins_[std::size_t(index)].push_back(BinEntry::of(t));
       ++entries_;
     }
 }
 
-void TileBins::add(const DrawState* st, std::uint32_t triangle, const TriangleBounds& b) {
+void TileBins::add(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const TriangleBounds& b) {
   const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
   const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
   for (int ty = ty0; ty <= ty1; ++ty)
     for (int tx = tx0; tx <= tx1; ++tx) {
-      bins_[std::size_t(ty * cols_ + tx)].push_back(BinEntry{st, triangle});
+      bins_[std::size_t(ty * cols_ + tx)].push_back(BinEntry{draw, {i0, i1, i2}});
       ++entries_;
     }
 }

@@ -9,22 +9,35 @@
 #include "setup/setup.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace shade::detail {
 
 constexpr int kTileSize = 64;
 
+// 16 bytes. A triangle to set up in the tile carries its vertex indices, so that the tile
+// reads its vertices without going through the draw's index list (one cache miss fewer per
+// triangle, and the vertices can be prefetched ahead); a prebuilt primitive carries the
+// address of its setup.
 struct BinEntry {
   static constexpr std::uint32_t kPrebuilt = 0xffffffffu;
-  const void* item;        // a SetupHeader (triangle == kPrebuilt) or the triangle's DrawState
-  std::uint32_t triangle;  // the triangle's index in its draw, or kPrebuilt
-  std::uint32_t unused = 0;
+  std::uint32_t draw;  // the draw's slot in TileBins::draws(), or kPrebuilt
+  std::uint32_t v[3];  // the triangle's vertex indices; prebuilt: the setup's address in v[0..1]
 
-  bool prebuilt() const { return triangle == kPrebuilt; }
-  const SetupHeader& setup() const { return *static_cast<const SetupHeader*>(item); }
-  const DrawState& state() const { return *static_cast<const DrawState*>(item); }
+  bool prebuilt() const { return draw == kPrebuilt; }
+  const SetupHeader& setup() const {
+    const SetupHeader* p;
+    std::memcpy(&p, v, sizeof p);
+    return *p;
+  }
+  static BinEntry of(const SetupHeader* p) {
+    BinEntry e{kPrebuilt, {0, 0, 0}};
+    std::memcpy(e.v, &p, sizeof p);
+    return e;
+  }
 };
+static_assert(sizeof(BinEntry) == 16 && sizeof(const SetupHeader*) <= 2 * sizeof(std::uint32_t));
 
 class TileBins {
 public:
@@ -32,8 +45,15 @@ public:
   void clear();
   // A primitive set up at draw time.
   void add(const SetupHeader* p);
-  // A triangle to set up in each tile its pixel bounds [x0, x1) x [y0, y1) touch.
-  void add(const DrawState* st, std::uint32_t triangle, const TriangleBounds& b);
+  // The slot of a draw whose triangles are set up in their tiles (until clear()).
+  std::uint32_t add_draw(const DrawState* st) {
+    draws_.push_back(st);
+    return std::uint32_t(draws_.size() - 1);
+  }
+  const std::vector<const DrawState*>& draws() const { return draws_; }
+  // A triangle of draw slot `draw` with vertices i0, i1, i2, to set up in each tile its pixel
+  // bounds [x0, x1) x [y0, y1) touch.
+  void add(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const TriangleBounds& b);
   // Appends the entries `other` (same grid) holds for one tile.
   void append(int tile, const TileBins& other);
   int tile_count() const { return cols_ * rows_; }
@@ -45,6 +65,7 @@ private:
   int width_ = 0, height_ = 0, cols_ = 0, rows_ = 0;
   std::size_t entries_ = 0;
   std::vector<std::vector<BinEntry>> bins_;
+  std::vector<const DrawState*> draws_;
 };
 
 }  // namespace shade::detail

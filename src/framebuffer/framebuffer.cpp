@@ -112,36 +112,65 @@ const std::uint8_t* Framebuffer::row(int y) const { return impl_->view.color_row
 float* Framebuffer::depth_row(int y) { return impl_->view.depth_row(y); }
 const float* Framebuffer::depth_row(int y) const { return impl_->view.depth_row(y); }
 
-static Rect clip_rect(const std::optional<Rect>& area, int w, int h) {
+namespace detail {
+
+Rect clip_to_view(const std::optional<Rect>& area, int w, int h) {
   Rect r = area.value_or(Rect{0, 0, w, h});
   int x0 = std::max(r.x, 0), y0 = std::max(r.y, 0);
   int x1 = std::min(r.x + std::max(r.width, 0), w), y1 = std::min(r.y + std::max(r.height, 0), h);
   return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
-void Framebuffer::clear_color(glm::vec4 color, const std::optional<Rect>& area, std::array<bool, 4> mask) {
-  if (!impl_) return;
-  const Rect r = clip_rect(area, impl_->width, impl_->height);
-  const std::uint8_t c[4] = {to_unorm8(color.r), to_unorm8(color.g), to_unorm8(color.b), to_unorm8(color.a)};
-  const bool all = mask[0] && mask[1] && mask[2] && mask[3];
+ClearValues clear_values(std::optional<glm::vec4> color, std::optional<float> depth, std::array<bool, 4> mask) {
+  ClearValues c;
+  if (color) {
+    c.color = mask[0] || mask[1] || mask[2] || mask[3];
+    const glm::vec4 v = *color;
+    c.rgba[0] = to_unorm8(v.r);
+    c.rgba[1] = to_unorm8(v.g);
+    c.rgba[2] = to_unorm8(v.b);
+    c.rgba[3] = to_unorm8(v.a);
+    c.mask = mask;
+  }
+  if (depth) {
+    c.depth = true;
+    c.depth_value = std::clamp(*depth, 0.0f, 1.0f);
+  }
+  return c;
+}
+
+void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c) {
+  if (r.width <= 0 || r.height <= 0) return;
+  const bool all = c.mask[0] && c.mask[1] && c.mask[2] && c.mask[3];
+  std::uint32_t packed;
+  std::memcpy(&packed, c.rgba, 4);
   for (int y = r.y; y < r.y + r.height; ++y) {
-    std::uint8_t* p = impl_->view.color_row(y) + 4 * r.x;
-    for (int x = 0; x < r.width; ++x, p += 4) {
+    if (c.color) {
+      std::uint8_t* p = v.color_row(y) + 4 * std::ptrdiff_t(r.x);
       if (all) {
-        std::memcpy(p, c, 4);
+        for (int x = 0; x < r.width; ++x) std::memcpy(p + 4 * x, &packed, 4);
       } else {
-        for (int k = 0; k < 4; ++k)
-          if (mask[k]) p[k] = c[k];
+        for (int x = 0; x < r.width; ++x)
+          for (int k = 0; k < 4; ++k)
+            if (c.mask[std::size_t(k)]) p[4 * x + k] = c.rgba[k];
       }
     }
+    if (c.depth) std::fill_n(v.depth_row(y) + r.x, r.width, c.depth_value);
   }
+}
+
+}  // namespace detail
+
+void Framebuffer::clear_color(glm::vec4 color, const std::optional<Rect>& area, std::array<bool, 4> mask) {
+  if (!impl_) return;
+  detail::clear_rect(impl_->view, detail::clip_to_view(area, impl_->width, impl_->height),
+                     detail::clear_values(color, std::nullopt, mask));
 }
 
 void Framebuffer::clear_depth(float depth, const std::optional<Rect>& area) {
   if (!impl_) return;
-  const Rect r = clip_rect(area, impl_->width, impl_->height);
-  depth = std::clamp(depth, 0.0f, 1.0f);
-  for (int y = r.y; y < r.y + r.height; ++y) std::fill_n(impl_->view.depth_row(y) + r.x, r.width, depth);
+  detail::clear_rect(impl_->view, detail::clip_to_view(area, impl_->width, impl_->height),
+                     detail::clear_values(std::nullopt, depth, {true, true, true, true}));
 }
 
 std::vector<std::uint8_t> Framebuffer::to_rgba_top_down() const {

@@ -4,9 +4,11 @@
 
 #include <shade/shade.hpp>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 namespace shade::detail {
 
@@ -19,6 +21,19 @@ struct FramebufferView {
   std::uint8_t* color_row(int y) const { return color + color_stride * y; }
   float* depth_row(int y) const { return depth + std::ptrdiff_t(width) * y; }
 };
+
+// What a clear writes: an RGBA8 colour under a byte mask, a depth, or both.
+struct ClearValues {
+  bool color = false, depth = false;
+  std::uint8_t rgba[4] = {0, 0, 0, 0};
+  std::array<bool, 4> mask{true, true, true, true};
+  float depth_value = 1.0f;  // in [0, 1]
+};
+ClearValues clear_values(std::optional<glm::vec4> color, std::optional<float> depth, std::array<bool, 4> mask);
+// Clears `r` (inside the view) with `c`.
+void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c);
+// `area` (null: all) intersected with the view's bounds.
+Rect clip_to_view(const std::optional<Rect>& area, int width, int height);
 
 FramebufferView view_of(Framebuffer& fb);
 // The storage behind a framebuffer (shared with it): a renderer keeps a weak reference so that

@@ -149,12 +149,19 @@ struct Renderer::Impl {
       bins.add(t);
   }
 
+  // A clear of the tiled back end waits for the flush and is done tile by tile, by the worker
+  // that then draws the tile: in parallel, and while the tile's memory is in that core's cache.
+  bool clear_pending = false;
+  ClearValues clear_queued;
+  Rect clear_area;
+
   void flush() {
     const std::shared_ptr<void> alive = target_storage.lock();
     if (!alive) {
       // Nothing to write into: drop what was queued.
       in_order.clear();
       bins.clear();
+      clear_pending = false;
       arena.reset();
       for (auto& a : worker_arenas) a->reset();
       return;
@@ -163,11 +170,20 @@ struct Renderer::Impl {
     if (backend == Backend::Reference) {
       for (const SetupHeader* t : in_order) raster_primitive_reference(*t, fb);
       in_order.clear();
-    } else if (!bins.empty()) {
+    } else if (!bins.empty() || clear_pending) {
       pool.parallel_for(bins.tile_count(), [&](int tile, int worker) {
-        rasterize_tile(bins.bin(tile), bins.tile_rect(tile), fb, *tile_scratch[std::size_t(worker)]);
+        const Rect r = bins.tile_rect(tile);
+        if (clear_pending) {
+          const int x0 = std::max(r.x, clear_area.x), y0 = std::max(r.y, clear_area.y);
+          const int x1 = std::min(r.x + r.width, clear_area.x + clear_area.width);
+          const int y1 = std::min(r.y + r.height, clear_area.y + clear_area.height);
+          if (x0 < x1 && y0 < y1) clear_rect(fb, Rect{x0, y0, x1 - x0, y1 - y0}, clear_queued);
+        }
+        if (!bins.bin(tile).empty())
+          rasterize_tile(bins.bin(tile), bins.draws(), r, fb, *tile_scratch[std::size_t(worker)]);
       });
       bins.clear();
+      clear_pending = false;
     }
     arena.reset();
     for (auto& a : worker_arenas) a->reset();
@@ -243,6 +259,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   st.cull_back = c.cull && c.cull_face != Face::Front;
   st.front_is_ccw = c.front_face == Winding::CounterClockwise;
   st.layout = make_layout(c, st.pixel_lighting);
+  prepare_attributes(st);
   // Lights, prepared once per draw.
   EyeLight* lights = arena.allocate_array<EyeLight>(c.lights.size());
   for (std::size_t i = 0; i < c.lights.size(); ++i)
@@ -341,15 +358,12 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   }
   // The tiled back end sets small unclipped triangles up in their tiles: keep what they read.
   const bool tiled = backend != Backend::Reference;
+  std::uint32_t draw_slot = 0;
   if (tiled) {
     st.vertices = verts;
     st.vertex_stride = stride;
     st.windows = windows;
-    if (!c.indices.empty()) {
-      std::uint32_t* idx = arena.allocate_array<std::uint32_t>(c.indices.size());
-      std::memcpy(idx, c.indices.data(), c.indices.size() * sizeof(std::uint32_t));
-      st.indices = idx;
-    }
+    draw_slot = bins.add_draw(&st);
   }
   // Triangles [first, last) into `out` (tiled) or the reference order, with their own arena,
   // clip scratch and counters.
@@ -364,7 +378,17 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       else
         in_order.push_back(t);
     };
+    // The window positions and outcodes of triangles a few ahead are fetched while this one is
+    // binned (indices reach anywhere in the vertex arrays).
+    constexpr std::size_t kAhead = 8;
     for (std::size_t t = first; t < last; ++t) {
+      if (t + kAhead < last) {
+        for (std::size_t j = 0; j < 3; ++j) {
+          const std::uint32_t ahead = index(3 * (t + kAhead) + j);
+          __builtin_prefetch(codes + ahead);
+          __builtin_prefetch(windows + ahead);
+        }
+      }
       const std::size_t p = 3 * t;
       const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
       const std::uint32_t o0 = codes[i0], o1 = codes[i1], o2 = codes[i2];
@@ -383,7 +407,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
           const int tiles = ((b.x1 - 1) / kTileSize - b.x0 / kTileSize + 1) * ((b.y1 - 1) / kTileSize - b.y0 / kTileSize + 1);
           if (tiles <= kDeferredSetupTiles) {
             ++counts.triangles_drawn;
-            out->add(&st, std::uint32_t(t), b);
+            out->add(draw_slot, i0, i1, i2, b);
             continue;
           }
         }
@@ -443,10 +467,21 @@ Status Renderer::draw(Framebuffer& target, const DrawCall& call) { return impl_-
 
 void Renderer::clear(Framebuffer& target, std::optional<glm::vec4> color, std::optional<float> depth,
                      const std::optional<Rect>& area, std::array<bool, 4> color_mask) {
-  impl_->bind(target);
-  impl_->flush();
-  if (color) target.clear_color(*color, area, color_mask);
-  if (depth) target.clear_depth(*depth, area);
+  Impl& m = *impl_;
+  m.bind(target);
+  const ClearValues values = clear_values(color, depth, color_mask);
+  if (!values.color && !values.depth) return;
+  const Rect r = clip_to_view(area, target.width(), target.height());
+  if (r.width == 0 || r.height == 0) return;
+  // Draws queued before the clear are drawn first; so is an earlier clear.
+  if (!m.bins.empty() || m.clear_pending || !m.in_order.empty()) m.flush();
+  if (m.backend == Backend::Reference) {
+    clear_rect(m.target_view, r, values);
+    return;
+  }
+  m.clear_pending = true;
+  m.clear_queued = values;
+  m.clear_area = r;
 }
 
 void Renderer::finish() { impl_->flush(); }

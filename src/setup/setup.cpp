@@ -66,6 +66,11 @@ int attribute_offsets(const DrawState& st, bool back_face, int* offsets) {
   return n;
 }
 
+void prepare_attributes(DrawState& st) {
+  for (int face = 0; face < 2; ++face) st.attribute_count[face] = attribute_offsets(st, face == 1, st.attribute_offset[face]);
+  st.attributes_ready = true;
+}
+
 const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float* a, const float* b,
                             const float* provoking) {
   if (!(a[3] > 0.0f) || !(b[3] > 0.0f)) return nullptr;  // see setup_triangle
@@ -175,16 +180,18 @@ bool triangle_bounds(const DrawState& st, const WindowVertex& wa, const WindowVe
     ++stats_culled;
     return false;
   }
+  // Written to compile without branches on the facing and the vertex order, which change from
+  // triangle to triangle unpredictably.
   const bool ccw = area2 > 0;
   const bool front = ccw == st.front_is_ccw;
-  if ((front && st.cull_front) || (!front && st.cull_back)) {
+  if (front ? st.cull_front : st.cull_back) {
     ++stats_culled;
     return false;
   }
   // Pixel bounds: centres 256 px + 128 inside [min, max] (>> is a floor division by 256).
   constexpr std::int32_t half = kSubpixels / 2;
-  const std::int32_t minx = std::min({wa.X, wb.X, wc.X}), maxx = std::max({wa.X, wb.X, wc.X});
-  const std::int32_t miny = std::min({wa.Y, wb.Y, wc.Y}), maxy = std::max({wa.Y, wb.Y, wc.Y});
+  const std::int32_t minx = std::min(wa.X, std::min(wb.X, wc.X)), maxx = std::max(wa.X, std::max(wb.X, wc.X));
+  const std::int32_t miny = std::min(wa.Y, std::min(wb.Y, wc.Y)), maxy = std::max(wa.Y, std::max(wb.Y, wc.Y));
   const Rect& r = st.raster_rect;
   out.x0 = std::max((minx - half + kSubpixels - 1) >> kSubpixelBits, r.x);
   out.y0 = std::max((miny - half + kSubpixels - 1) >> kSubpixelBits, r.y);
@@ -217,7 +224,14 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
   constexpr std::int32_t half = kSubpixels / 2;
   const std::int32_t x0 = tb.x0, y0 = tb.y0, x1 = tb.x1, y1 = tb.y1;
 
-  auto* t = new (arena.allocate(sizeof(TriangleSetup), alignof(TriangleSetup))) TriangleSetup;
+  // The setup and its attributes in one allocation.
+  int local_offsets[kMaxVaryings];
+  const int n = st.attributes_ready ? st.attribute_count[front ? 0 : 1] : attribute_offsets(st, !front, local_offsets);
+  const int* offsets = st.attributes_ready ? st.attribute_offset[front ? 0 : 1] : local_offsets;
+  static_assert(sizeof(TriangleSetup) % alignof(float) == 0);
+  void* memory = arena.allocate(sizeof(TriangleSetup) + 3 * sizeof(float) * std::size_t(n), alignof(TriangleSetup));
+  auto* t = new (memory) TriangleSetup;
+  float* attr = n ? reinterpret_cast<float*>(static_cast<unsigned char*>(memory) + sizeof(TriangleSetup)) : nullptr;
   t->state = &st;
   t->kind = SetupKind::Triangle;
   t->x0 = x0; t->y0 = y0; t->x1 = x1; t->y1 = y1;
@@ -262,8 +276,6 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
   t->bw2 = Plane{float(lambda0[2] * iw[2]), float(lambda_dx[2] * iw[2]), float(lambda_dy[2] * iw[2])};
 
   // Attributes of the face this triangle shows.
-  int offsets[kMaxVaryings];
-  const int n = attribute_offsets(st, t->back_face, offsets);
   t->flat_color = glm::vec4(0.0f);
   if (st.shading == Shading::Flat) {
     const VaryingLayout& L = st.layout;
@@ -272,7 +284,6 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
     t->flat_color = {p[0], p[1], p[2], p[3]};
   }
   t->attribute_count = n;
-  float* attr = n ? arena.allocate_array<float>(3 * static_cast<std::size_t>(n)) : nullptr;
   for (int i = 0; i < n; ++i) {
     const float a0 = v[0][4 + offsets[i]];
     attr[3 * i + 0] = a0;

@@ -49,11 +49,15 @@ struct DrawState {
   // the packed materials that deferred Phong shading reads.
   bool use_kernel = true;
   // The draw's vertices, for triangles binned unset-up and set up in their tile: records of
-  // `vertex_stride` floats, their window positions, and the index list (null: sequential).
+  // `vertex_stride` floats and their window positions.
   const float* vertices = nullptr;
   int vertex_stride = 0;
   const WindowVertex* windows = nullptr;
-  const std::uint32_t* indices = nullptr;
+  // attribute_offsets() of each face (0 front, 1 back), worked out once per draw by
+  // prepare_attributes() (until then, setup works them out per triangle).
+  bool attributes_ready = false;
+  int attribute_count[2] = {0, 0};
+  int attribute_offset[2][kMaxVaryings] = {};
   KernelRasterState raster{};
   KernelLighting kernel_lighting{};
   float front_packed[kMaterialFloats] = {};
@@ -126,6 +130,8 @@ struct PointSetup : SetupHeader {
 // Attribute offsets (into a vertex's varyings) a primitive of this state interpolates, for the
 // face it shows. Returns the count written to `offsets` (at most kMaxVaryings).
 int attribute_offsets(const DrawState& st, bool back_face, int* offsets);
+// Fills st.attribute_count and st.attribute_offset from the state's shading and layout.
+void prepare_attributes(DrawState& st);
 
 const LineSetup* setup_line(FrameArena& arena, const DrawState& st, const float* a, const float* b,
                             const float* provoking);

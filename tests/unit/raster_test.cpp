@@ -203,7 +203,7 @@ TEST(Raster, BinsHoldEveryCoveringTriangleInOrder) {
       for (int y = y0; y < y1 && !covers; ++y)
         for (int x = x0; x < x1 && !covers; ++x) covers = oracle_covers(triangles[i], x, y);
       if (covers) {
-        EXPECT_TRUE(std::any_of(bin.begin(), bin.end(), [&](const detail::BinEntry& e) { return e.item == setups[i]; }))
+        EXPECT_TRUE(std::any_of(bin.begin(), bin.end(), [&](const detail::BinEntry& e) { return e.prebuilt() && &e.setup() == setups[i]; }))
             << "tile " << k << " triangle " << i;
       }
     }

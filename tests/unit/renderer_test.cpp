@@ -171,3 +171,65 @@ TEST(Renderer, StatisticsCountWhatHappened) {
 }
 
 }  // namespace
+
+namespace {
+
+// Clears are queued like draws and done tile by tile at the flush (tiled back end) or at once
+// (reference): either way, every clear and draw lands in the order it was given, on every tile
+// of a framebuffer several tiles wide, inside its area and under its colour mask.
+TEST(Renderer, ClearsLandInOrderWithDrawsOnEveryTile) {
+  for (Backend backend : {Backend::Tiled, Backend::Reference}) {
+    for (int threads : {1, 2}) {
+      auto fb = Framebuffer::create(200, 130);  // 4 x 3 tiles, the last ones partial
+      auto r = Renderer::create({threads, backend});
+      ASSERT_TRUE(fb && r);
+      Quad q;
+      // Red everywhere, then the quad (white) over the middle half, then a green clear of the
+      // left 50 columns with only the green channel written, then depth cleared to 0 in the top
+      // 30 rows, then a second, blue quad at the first one's depth.
+      r->clear(*fb, glm::vec4(1, 0, 0, 1), 1.0f);
+      ASSERT_TRUE(r->draw(*fb, q.call()));
+      r->clear(*fb, glm::vec4(0, 1, 0, 0), std::nullopt, Rect{0, 0, 50, 130}, {false, true, false, false});
+      r->clear(*fb, std::nullopt, 0.0f, Rect{0, 100, 200, 30});
+      DrawCall second = q.call();
+      second.color = glm::vec4(0, 0, 1, 1);
+      second.depth_func = CompareFunc::LessEqual;  // same depth as the first quad: passes
+      ASSERT_TRUE(r->draw(*fb, second));
+      r->finish();
+      auto rgba = [&](int x, int y) {
+        const auto p = fb->pixel(x, y);
+        return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+      };
+      const std::string where = std::string(backend == Backend::Tiled ? "tiled" : "reference") + " threads " +
+                                std::to_string(threads);
+      EXPECT_EQ(rgba(199, 0), (std::array<int, 4>{255, 0, 0, 255})) << where << ": the first clear, far corner";
+      EXPECT_EQ(rgba(10, 10), (std::array<int, 4>{255, 255, 0, 255})) << where << ": red, green channel cleared";
+      EXPECT_EQ(rgba(100, 65), (std::array<int, 4>{0, 0, 255, 255})) << where << ": the second quad";
+      // The quads cover pixel centres x in [50, 150), y in [32.5, 97.5): rows 32 (its centre on
+      // the owned bottom edge) to 96; rows 31 and 100 lie outside, and so do the left 50
+      // columns, where the green clear shows untouched.
+      EXPECT_EQ(rgba(100, 96), (std::array<int, 4>{0, 0, 255, 255})) << where;
+      EXPECT_EQ(rgba(100, 31), (std::array<int, 4>{255, 0, 0, 255})) << where << ": below the quad";
+      EXPECT_EQ(rgba(100, 110), (std::array<int, 4>{255, 0, 0, 255})) << where << ": outside the quad";
+      EXPECT_EQ(fb->depth_row(110)[100], 0.0f) << where << ": the depth clear of the top rows";
+      EXPECT_EQ(fb->depth_row(65)[100], 0.5f) << where << ": the quads' depth";
+      EXPECT_EQ(fb->depth_row(5)[5], 1.0f) << where;
+    }
+  }
+}
+
+// A clear alone, with nothing drawn after it, is written by finish().
+TEST(Renderer, AClearAloneIsWrittenByFinish) {
+  auto fb = Framebuffer::create(70, 70);
+  auto r = Renderer::create({2});
+  ASSERT_TRUE(fb && r);
+  r->clear(*fb, glm::vec4(0, 0, 1, 1), 0.25f);
+  r->finish();
+  for (int y : {0, 69})
+    for (int x : {0, 69}) {
+      EXPECT_EQ(fb->pixel(x, y)[2], 255);
+      EXPECT_EQ(fb->depth_row(y)[x], 0.25f);
+    }
+}
+
+}  // namespace
