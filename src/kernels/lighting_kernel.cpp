@@ -51,12 +51,16 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
         lx = dx * inv;
         ly = dy * inv;
         lz = dz * inv;
+        vi in_cone = splat_i(-1);
+        vf t;
+        if (l.spot) {
+          t = -(lx * l.spot_direction[0] + ly * l.spot_direction[1] + lz * l.spot_direction[2]);
+          in_cone = t >= l.spot_cos_cutoff;
+          if (!any(in_cone)) continue;  // no point of these in the cone: the light adds nothing
+        }
         factor = splat(1.0f);
         if (l.attenuated) factor = 1.0f / max(l.k0 + l.k1 * d + l.k2 * d2, splat(1e-30f));
-        if (l.spot) {
-          const vf t = -(lx * l.spot_direction[0] + ly * l.spot_direction[1] + lz * l.spot_direction[2]);
-          factor *= select(t >= l.spot_cos_cutoff, pow(max(t, splat(0.0f)), splat(l.spot_exponent)), splat(0.0f));
-        }
+        if (l.spot) factor *= select(in_cone, pow(max(t, splat(0.0f)), splat(l.spot_exponent)), splat(0.0f));
       } else {
         if (l.directional_spot == 0.0f) continue;  // outside a directional spot's cone everywhere
         lx = splat(l.position[0]);
@@ -83,7 +87,8 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
         hz *= inv;
       }
       const vf ndh = max(dot3(nx, ny, nz, hx, hy, hz), splat(0.0f));
-      const vf spec = select(lit, pow(ndh, shininess), splat(0.0f)) * factor;
+      // No highlight where n.l <= 0 (the f_i gate): skip the power when no lane is lit.
+      const vf spec = any(lit) ? select(lit, pow(ndh, shininess), splat(0.0f)) * factor : splat(0.0f);
       pr += factor * (m[0] * l.ambient[0] + diffuse * (m[3] * l.diffuse[0]));
       pg += factor * (m[1] * l.ambient[1] + diffuse * (m[4] * l.diffuse[1]));
       pb += factor * (m[2] * l.ambient[2] + diffuse * (m[5] * l.diffuse[2]));

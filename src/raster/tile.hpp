@@ -27,7 +27,8 @@ struct TileScratch {
   std::vector<const TriangleSetup*> setups;      // the setup of each bin entry (deferred Phong)
 };
 
-void rasterize_tile(const std::vector<BinEntry>& bin, const Rect& tile, const FramebufferView& fb,
-                    TileScratch& scratch);
+// `draws`: the bins' draw slots (TileBins::draws()).
+void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const DrawState*>& draws, const Rect& tile,
+                    const FramebufferView& fb, TileScratch& scratch);
 
 }  // namespace shade::detail
