@@ -27,7 +27,7 @@ namespace {
 
 // Flush when the frame's setups and vertices pass this size, to bound memory.
 constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
-constexpr std::size_t kVertexChunk = 4096;
+constexpr std::size_t kVertexChunk = 1024;  // small enough to balance the workers
 // Draws with fewer triangles are binned on the calling thread.
 constexpr std::size_t kParallelSetupTriangles = 4096;
 // Unclipped triangles touching at most this many tiles are set up in each tile they touch
@@ -80,10 +80,15 @@ Status validate_call(const Framebuffer& fb, const DrawCall& c) {
   if (count % per != 0)
     return Status::error("draw: " + std::to_string(count) + " vertices do not make whole " +
                          (per == 3 ? "triangles" : "lines"));
-  for (std::size_t i = 0; i < c.indices.size(); ++i)
-    if (c.indices[i] >= n)
-      return Status::error("draw: index " + std::to_string(c.indices[i]) + " at position " +
-                           std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
+  // The largest index first (a loop the compiler vectorizes); the offending one only on error.
+  std::uint32_t largest = 0;
+  for (const std::uint32_t i : c.indices) largest = std::max(largest, i);
+  if (!c.indices.empty() && largest >= n) {
+    for (std::size_t i = 0; i < c.indices.size(); ++i)
+      if (c.indices[i] >= n)
+        return Status::error("draw: index " + std::to_string(c.indices[i]) + " at position " +
+                             std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
+  }
   if (!finite(c.eye_from_object)) return Status::error("draw: eye_from_object has a NaN or infinite entry");
   if (!finite(c.clip_from_eye)) return Status::error("draw: clip_from_eye has a NaN or infinite entry");
   if (c.viewport.width < 0 || c.viewport.height < 0)
