@@ -18,30 +18,81 @@ public:
       : tile_(tile), fb_(fb), s_(s), kernels_(kernels()) {}
 
   // Lights every pixel whose winner is a deferred triangle, and forgets the winners.
+  // Pixels come in runs of one winner along a row: a run's position and normal are
+  // interpolated four pixels at a time.
   void resolve() {
     for (int y = 0; y < tile_.height; ++y) {
       std::int32_t* row = s_.winners + y * kTileSize;
-      for (int x = 0; x < tile_.width; ++x) {
-        if (row[x] == 0) continue;
-        const TriangleSetup& t = *s_.setups[std::size_t(row[x] - 1)];
-        row[x] = 0;
-        add(t, tile_.x + x, tile_.y + y);
+      for (int x = 0; x < tile_.width;) {
+        const std::int32_t w = row[x];
+        if (w == 0) {
+          ++x;
+          continue;
+        }
+        int end = x + 1;
+        while (end < tile_.width && row[end] == w) ++end;
+        const TriangleSetup& t = *s_.setups[std::size_t(w - 1)];
+        std::fill(row + x, row + end, 0);
+        add_run(t, tile_.x + x, tile_.x + end, tile_.y + y);
+        x = end;
       }
     }
     flush();
   }
 
 private:
-  void add(const TriangleSetup& t, int x, int y) {
+  // Starts a batch for this triangle's state and face unless the current one fits, with room
+  // for `room` more pixels.
+  void begin(const TriangleSetup& t, int room) {
     const DrawState& st = *t.state;
     const bool back = t.back_face && st.lighting.two_sided;
-    if (state_ != &st || back != back_ || n_ == TileScratch::kBatch) {
+    if (state_ != &st || back != back_ || n_ + room > TileScratch::kBatch) {
       flush();
       state_ = &st;
       back_ = back;
       per_pixel_material_ = st.layout.front_material >= 0 ||
                             (st.layout.color >= 0 && (back ? st.color_material_back : st.color_material_front));
     }
+  }
+
+  // Pixels [x0, x1) of row y. The arithmetic is perspective_weights() and interpolate(), lane
+  // by lane in the same order, so the values are the scalar path's to the bit.
+  void add_run(const TriangleSetup& t, int x0, int x1, int y) {
+    begin(t, 4);
+    if (per_pixel_material_ || t.attribute_count != 6) {
+      for (int x = x0; x < x1; ++x) add(t, x, y);
+      return;
+    }
+    typedef float v4 __attribute__((vector_size(16)));
+    const float* a = t.attributes;
+    const float fy = float(y - t.y0);
+    for (int x = x0; x < x1; x += 4) {
+      begin(t, 4);
+      const int count = x1 - x < 4 ? x1 - x : 4;
+      const float f0 = float(x - t.x0);
+      const v4 fx = {f0, f0 + 1.0f, f0 + 2.0f, f0 + 3.0f};  // exact: small integers
+      const v4 r = 1.0f / (t.inv_w.c + t.inv_w.dx * fx + t.inv_w.dy * fy);
+      const v4 b1 = (t.bw1.c + t.bw1.dx * fx + t.bw1.dy * fy) * r;
+      const v4 b2 = (t.bw2.c + t.bw2.dx * fx + t.bw2.dy * fy) * r;
+      const int n = n_;
+      for (int c = 0; c < 3; ++c) {
+        const v4 p = a[3 * c] + b1 * a[3 * c + 1] + b2 * a[3 * c + 2];
+        const v4 q = a[3 * (3 + c)] + b1 * a[3 * (3 + c) + 1] + b2 * a[3 * (3 + c) + 2];
+        std::memcpy(&s_.position[c][n], &p, sizeof p);  // lanes past `count` are overwritten later
+        std::memcpy(&s_.normal[c][n], &q, sizeof q);
+      }
+      for (int k = 0; k < count; ++k) {
+        s_.pixel_x[n + k] = x + k;
+        s_.pixel_y[n + k] = y;
+      }
+      n_ += count;
+    }
+  }
+
+  void add(const TriangleSetup& t, int x, int y) {
+    begin(t, 1);
+    const DrawState& st = *t.state;
+    const bool back = back_;
     const float fx = float(x - t.x0), fy = float(y - t.y0);
     float b1, b2;
     perspective_weights(t, fx, fy, b1, b2);
