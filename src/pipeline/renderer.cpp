@@ -33,6 +33,9 @@ constexpr std::size_t kParallelSetupTriangles = 4096;
 // Unclipped triangles touching at most this many tiles are set up in each tile they touch
 // (cheap, small, no setup in memory); larger ones once, at draw time.
 constexpr int kDeferredSetupTiles = 4;
+// Binning runs as this many contiguous triangle ranges per worker, taken dynamically, so that a
+// range of costly triangles (clipped, large) does not leave the other workers idle.
+constexpr int kTasksPerWorker = 4;
 
 std::size_t vertices_per(Primitive p) {
   return p == Primitive::Triangles ? 3 : p == Primitive::Lines ? 2 : 1;
@@ -206,7 +209,7 @@ struct Renderer::Impl {
     bound_width = fb.width();
     bound_height = fb.height();
     bins.resize(fb.width(), fb.height());
-    task_bins.resize(std::size_t(pool.size()));
+    task_bins.resize(std::size_t(kTasksPerWorker * pool.size()));
     for (TileBins& b : task_bins) b.resize(fb.width(), fb.height());
   }
   int bound_width = 0, bound_height = 0;
@@ -431,7 +434,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
     }
   };
   const std::size_t triangles = count / 3;
-  const int tasks = pool.size();
+  const int tasks = kTasksPerWorker * pool.size();
   if (!tiled || tasks == 1 || triangles < kParallelSetupTriangles) {
     setup_range(0, triangles, arena, stats, tiled ? &bins : nullptr);
     return Status::success();
