@@ -132,6 +132,17 @@ std::span<const Vec> in_place(const ClientArray& a, std::uint64_t first, std::ui
   return {reinterpret_cast<const Vec*>(static_cast<const float*>(a.pointer)) + first, std::size_t(n)};
 }
 
+// Elements [first, first + n) of an array as Vec: in place when it is packed floats of Vec's
+// size, else converted into `scratch` (missing components from `defaults`).
+template <class Vec>
+std::span<const Vec> stream(const ClientArray& a, int size, bool normalized, glm::vec4 defaults, std::uint64_t first,
+                            std::uint64_t n, std::vector<Vec>& scratch) {
+  if (packed_floats(a, size)) return in_place<Vec>(a, first, n);
+  scratch.resize(std::size_t(n));
+  for (std::uint64_t i = 0; i < n; ++i) scratch[std::size_t(i)] = Vec(read_element(a, GLint(first + i), normalized, defaults));
+  return scratch;
+}
+
 bool draw_direct(Context& c, GLenum mode, GLsizei count, GLint first, GLenum index_type, const void* indices) {
   if (c.polygon_mode_front != GL_FILL || c.polygon_mode_back != GL_FILL) return false;
   if (count == 0 || c.viewport_width == 0 || c.viewport_height == 0) return true;
@@ -166,41 +177,18 @@ bool draw_direct(Context& c, GLenum mode, GLsizei count, GLint first, GLenum ind
 
   call.positions = {};
   call.positions3 = {};
-  if (packed_floats(c.vertex_array, 3)) {
+  if (packed_floats(c.vertex_array, 3))
     call.positions3 = in_place<glm::vec3>(c.vertex_array, lo, n);
-  } else if (packed_floats(c.vertex_array, 4)) {
-    call.positions = in_place<glm::vec4>(c.vertex_array, lo, n);
-  } else {
-    c.scratch_positions.resize(std::size_t(n));
-    for (std::uint64_t i = 0; i < n; ++i)
-      c.scratch_positions[std::size_t(i)] = read_element(c.vertex_array, GLint(lo + i), false, glm::vec4(0, 0, 0, 1));
-    call.positions = c.scratch_positions;
-  }
-  call.normals = {};
+  else
+    call.positions = stream<glm::vec4>(c.vertex_array, 4, false, glm::vec4(0, 0, 0, 1), lo, n, c.scratch_positions);
   call.normal = c.current_normal;
-  if (usable(c.normal_array)) {
-    if (packed_floats(c.normal_array, 3)) {
-      call.normals = in_place<glm::vec3>(c.normal_array, lo, n);
-    } else {
-      c.scratch_normals.resize(std::size_t(n));
-      for (std::uint64_t i = 0; i < n; ++i)
-        c.scratch_normals[std::size_t(i)] =
-            glm::vec3(read_element(c.normal_array, GLint(lo + i), true, glm::vec4(0.0f)));
-      call.normals = c.scratch_normals;
-    }
-  }
-  call.colors = {};
+  call.normals = usable(c.normal_array)
+                     ? stream<glm::vec3>(c.normal_array, 3, true, glm::vec4(0.0f), lo, n, c.scratch_normals)
+                     : std::span<const glm::vec3>{};
   call.color = c.current_color;
-  if (usable(c.color_array)) {
-    if (packed_floats(c.color_array, 4)) {
-      call.colors = in_place<glm::vec4>(c.color_array, lo, n);
-    } else {
-      c.scratch_colors.resize(std::size_t(n));
-      for (std::uint64_t i = 0; i < n; ++i)
-        c.scratch_colors[std::size_t(i)] = read_element(c.color_array, GLint(lo + i), true, glm::vec4(0, 0, 0, 1));
-      call.colors = c.scratch_colors;
-    }
-  }
+  call.colors = usable(c.color_array)
+                    ? stream<glm::vec4>(c.color_array, 4, true, glm::vec4(0, 0, 0, 1), lo, n, c.scratch_colors)
+                    : std::span<const glm::vec4>{};
   call.front_materials = {};
   call.back_materials = {};
   submit_draw(c, call);
