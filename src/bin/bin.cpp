@@ -51,9 +51,8 @@ void TileBins::add(const SetupHeader* t) {
     }
 }
 
-void TileBins::add(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const TriangleBounds& b) {
-  const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
-  const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
+void TileBins::add_spanning(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, int tx0, int ty0,
+                            int tx1, int ty1) {
   for (int ty = ty0; ty <= ty1; ++ty)
     for (int tx = tx0; tx <= tx1; ++tx) {
       bins_[std::size_t(ty * cols_ + tx)].push_back(BinEntry{draw, {i0, i1, i2}});

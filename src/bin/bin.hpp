@@ -53,7 +53,16 @@ public:
   const std::vector<const DrawState*>& draws() const { return draws_; }
   // A triangle of draw slot `draw` with vertices i0, i1, i2, to set up in each tile its pixel
   // bounds [x0, x1) x [y0, y1) touch.
-  void add(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const TriangleBounds& b);
+  void add(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const TriangleBounds& b) {
+    const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
+    const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
+    if (tx0 == tx1 && ty0 == ty1) {  // the common case: inside one tile
+      bins_[std::size_t(ty0 * cols_ + tx0)].push_back(BinEntry{draw, {i0, i1, i2}});
+      ++entries_;
+      return;
+    }
+    add_spanning(draw, i0, i1, i2, tx0, ty0, tx1, ty1);
+  }
   // Appends the entries `other` (same grid) holds for one tile.
   void append(int tile, const TileBins& other);
   int tile_count() const { return cols_ * rows_; }
@@ -62,6 +71,8 @@ public:
   bool empty() const { return entries_ == 0; }
 
 private:
+  void add_spanning(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, int tx0, int ty0, int tx1,
+                    int ty1);
   int width_ = 0, height_ = 0, cols_ = 0, rows_ = 0;
   std::size_t entries_ = 0;
   std::vector<std::vector<BinEntry>> bins_;

@@ -173,36 +173,6 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
   return setup_triangle(arena, st, wa, wb, wc, va, vb, vc, provoking, stats_culled);
 }
 
-bool triangle_bounds(const DrawState& st, const WindowVertex& wa, const WindowVertex& wb, const WindowVertex& wc,
-                     TriangleBounds& out, std::uint64_t& stats_culled) {
-  const std::int64_t area2 = std::int64_t(wb.X - wa.X) * (wc.Y - wa.Y) - std::int64_t(wc.X - wa.X) * (wb.Y - wa.Y);
-  if (area2 == 0) {
-    ++stats_culled;
-    return false;
-  }
-  // Written to compile without branches on the facing and the vertex order, which change from
-  // triangle to triangle unpredictably.
-  const bool ccw = area2 > 0;
-  const bool front = ccw == st.front_is_ccw;
-  if (front ? st.cull_front : st.cull_back) {
-    ++stats_culled;
-    return false;
-  }
-  // Pixel bounds: centres 256 px + 128 inside [min, max] (>> is a floor division by 256).
-  constexpr std::int32_t half = kSubpixels / 2;
-  const std::int32_t minx = std::min(wa.X, std::min(wb.X, wc.X)), maxx = std::max(wa.X, std::max(wb.X, wc.X));
-  const std::int32_t miny = std::min(wa.Y, std::min(wb.Y, wc.Y)), maxy = std::max(wa.Y, std::max(wb.Y, wc.Y));
-  const Rect& r = st.raster_rect;
-  out.x0 = std::max((minx - half + kSubpixels - 1) >> kSubpixelBits, r.x);
-  out.y0 = std::max((miny - half + kSubpixels - 1) >> kSubpixelBits, r.y);
-  out.x1 = std::min(((maxx - half) >> kSubpixelBits) + 1, r.x + r.width);
-  out.y1 = std::min(((maxy - half) >> kSubpixelBits) + 1, r.y + r.height);
-  out.area2 = area2;
-  out.ccw = ccw;
-  out.front = front;
-  return out.x0 < out.x1 && out.y0 < out.y1;
-}
-
 const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, const WindowVertex& wa,
                                     const WindowVertex& wb, const WindowVertex& wc, const float* va,
                                     const float* vb, const float* vc, const float* provoking,
