@@ -443,7 +443,10 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   pool.parallel_for(tasks, [&](int task, int worker) {
     const std::size_t first = triangles * std::size_t(task) / std::size_t(tasks);
     const std::size_t last = triangles * std::size_t(task + 1) / std::size_t(tasks);
-    setup_range(first, last, arena_of(worker), task_stats[std::size_t(task)], &task_bins[std::size_t(task)]);
+    // Counted on the task's own stack: neighbouring tasks' counters share a cache line.
+    RenderStats counts;
+    setup_range(first, last, arena_of(worker), counts, &task_bins[std::size_t(task)]);
+    task_stats[std::size_t(task)] = counts;
   });
   pool.parallel_for(bins.tile_count(), [&](int tile, int) {
     for (TileBins& local : task_bins) bins.append(tile, local);
