@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace shade_cli {
 
@@ -37,10 +38,7 @@ bool ends_with_png(const std::string& path) {
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 // --camera: "auto", or eye,target[,up[,fov]] as 6, 9 or 10 numbers. `why` is set on failure.
-// Without an up vector in the text, `up` (the --up axis, if known) stands in; `up` absent skips
-// the check that the up vector is not along the view.
-std::optional<std::optional<ViewPlacement>> parse_camera(const std::string& text, std::optional<UpAxis> up,
-                                                         std::string& why) {
+std::optional<std::optional<ViewPlacement>> parse_camera(const std::string& text, UpAxis up, std::string& why) {
   if (lower(text) == "auto") return std::optional<ViewPlacement>{};
   const auto v = parse_number_list(text, 6, 10, why);
   if (!v) return std::nullopt;
@@ -52,13 +50,13 @@ std::optional<std::optional<ViewPlacement>> parse_camera(const std::string& text
   ViewPlacement view;
   view.eye = {(*v)[0], (*v)[1], (*v)[2]};
   view.target = {(*v)[3], (*v)[4], (*v)[5]};
-  view.up = v->size() >= 9 ? glm::vec3((*v)[6], (*v)[7], (*v)[8]) : up_vector(up.value_or(UpAxis::PosY));
+  view.up = v->size() >= 9 ? glm::vec3((*v)[6], (*v)[7], (*v)[8]) : up_vector(up);
   if (v->size() == 10) view.fovy_degrees = (*v)[9];
   if (view.eye == view.target) {
     why = quoted(text) + ": the eye and the target are the same point";
     return std::nullopt;
   }
-  if ((v->size() >= 9 || up) && glm::length(glm::cross(view.target - view.eye, view.up)) == 0.0f) {
+  if (glm::length(glm::cross(view.target - view.eye, view.up)) == 0.0f) {
     why = quoted(text) + ": the up vector is zero or along the view direction";
     return std::nullopt;
   }
@@ -131,8 +129,7 @@ CLI::Validator camera_check() {
   return validator(
       [](const std::string& v) {
         std::string why;
-        // The --up axis is not known yet: make_plan checks the default up vector.
-        return parse_camera(v, std::nullopt, why) ? std::string() : why;
+        return parse_camera(v, UpAxis::PosY, why) ? std::string() : why;
       },
       "EYE,TARGET[,UP[,FOV]]|auto");
 }
