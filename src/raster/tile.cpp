@@ -139,9 +139,28 @@ private:
     surf.normalize_normals = 1;
     const KernelOutput out{{s_.out[0], s_.out[1], s_.out[2], s_.out[3]}};
     kernels_.light_points(st.kernel_lighting, surf, n, out);
-    for (int k = 0; k < n; ++k) {
-      const glm::vec4 c(s_.out[0][k], s_.out[1][k], s_.out[2][k], s_.out[3][k]);
-      store_color(fb_.color_row(s_.pixel_y[k]) + 4 * s_.pixel_x[k], c, st.color_write_mask);
+    // To RGBA8 four pixels at a time, as store_color() rounds (clamp with NaN to 0, then
+    // truncate c * 255 + 0.5); the outputs are padded to whole vectors.
+    typedef float v4 __attribute__((vector_size(16)));
+    typedef std::int32_t v4i __attribute__((vector_size(16)));
+    const std::uint32_t mask = st.color_write_mask;
+    for (int k = 0; k < n; k += 4) {
+      v4i packed = {0, 0, 0, 0};
+      for (int c = 0; c < 4; ++c) {
+        v4 x;
+        std::memcpy(&x, &s_.out[c][k], sizeof x);
+        const v4 zero = {0, 0, 0, 0}, one = {1, 1, 1, 1};
+        x = x > 0.0f ? (x < 1.0f ? x : one) : zero;
+        packed |= __builtin_convertvector(x * 255.0f + 0.5f, v4i) << (8 * c);
+      }
+      const int count = n - k < 4 ? n - k : 4;
+      for (int i = 0; i < count; ++i) {
+        std::uint8_t* p = fb_.color_row(s_.pixel_y[k + i]) + 4 * s_.pixel_x[k + i];
+        std::uint32_t old;
+        std::memcpy(&old, p, 4);
+        const std::uint32_t value = (std::uint32_t(packed[i]) & mask) | (old & ~mask);
+        std::memcpy(p, &value, 4);
+      }
     }
     n_ = 0;
   }
