@@ -1,6 +1,7 @@
 // Stage benchmarks: vertex lighting per light count, triangle setup, rasterization per shading
 // model and whole frames, reported as Mtri/s and Mpix/s (Google Benchmark counters).
 #include "core/arena.hpp"
+#include "kernels/kernels.hpp"
 #include "lighting/lighting.hpp"
 #include "setup/setup.hpp"
 #include "vertex/vertex.hpp"
@@ -10,6 +11,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <memory>
 #include <vector>
 
@@ -120,5 +123,97 @@ void BM_Setup(benchmark::State& state) {
   state.counters["Mtri/s"] = benchmark::Counter(double(triangles) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond);
+
+// The triangle kernel (this CPU's table) on 4096 Gouraud triangles inside one 64x64 tile,
+// range(0) pixels across (about range(0)^2 / 2 pixels each), depth test on, a fresh depth
+// buffer every pass: Mtri/s and Mpix/s of covered pixels.
+void BM_RasterTriangle(benchmark::State& state) {
+  const float size = float(state.range(0));
+  detail::DrawState st;
+  st.shading = Shading::Gouraud;
+  st.layout.count = 4;
+  st.layout.front_color = 0;
+  st.raster_rect = {0, 0, 64, 64};
+  st.vw = st.vh = 64;
+  detail::prepare_attributes(st);
+  st.raster = {detail::kRasterGouraud, 1, 1, std::int32_t(CompareFunc::Less), 0xffffffffu, 0.0f, 1.0f};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  detail::FrameArena arena;
+  std::vector<const detail::TriangleSetup*> setups;
+  std::uint64_t culled = 0;
+  double pixels = 0;
+  while (setups.size() < 4096) {
+    const float ox = u(rng) * (64 - size), oy = u(rng) * (64 - size);
+    float v[3][8];
+    for (auto& vert : v) {
+      vert[0] = (ox + u(rng) * size) / 32.0f - 1.0f;
+      vert[1] = (oy + u(rng) * size) / 32.0f - 1.0f;
+      vert[2] = u(rng) * 2 - 1;
+      vert[3] = 1.0f;
+      for (int c = 0; c < 4; ++c) vert[4 + c] = u(rng);
+    }
+    if (const detail::TriangleSetup* t = detail::setup_triangle(arena, st, v[0], v[1], v[2], v[2], culled)) {
+      setups.push_back(t);
+      // Covered pixels on average: the area in pixels (NDC x 32 at 64 pixels a side).
+      const double ax = double(v[1][0] - v[0][0]), ay = double(v[1][1] - v[0][1]);
+      const double bx = double(v[2][0] - v[0][0]), by = double(v[2][1] - v[0][1]);
+      pixels += std::fabs(ax * by - bx * ay) * 32.0 * 32.0 / 2.0;
+    }
+  }
+  std::vector<std::uint8_t> color(64 * 64 * 4);
+  std::vector<float> depth(64 * 64);
+  std::vector<std::int32_t> winners(64 * 64, 0);
+  const detail::KernelTarget target{color.data(), 64 * 4, depth.data(), 64};
+  const detail::KernelTile tile{0, 0, 64, 64, winners.data(), 0};
+  const detail::Kernels& k = detail::kernels();
+  for (auto _ : state) {
+    std::fill(depth.begin(), depth.end(), 1.0f);
+    for (const detail::TriangleSetup* t : setups) k.raster_triangle(*t, st.raster, tile, target, 0);
+    benchmark::DoNotOptimize(color.data());
+  }
+  state.counters["Mtri/s"] = benchmark::Counter(double(setups.size()) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mpix/s"] = benchmark::Counter(pixels * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(k.isa);
+}
+BENCHMARK(BM_RasterTriangle)->Arg(2)->Arg(4)->Arg(8)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+// Per-pixel lighting, the work of deferred Phong: the lighting kernel on 256 points (one batch)
+// with range(0) lights (directional and attenuated positional): Mpix/s.
+void BM_PixelLighting(benchmark::State& state) {
+  const std::vector<Light> lights = make_lights(int(state.range(0)));
+  detail::LightingSetup setup;
+  std::vector<detail::EyeLight> eye;
+  for (const Light& l : lights) eye.push_back(detail::prepare_light(l, false));
+  setup.lights = eye;
+  std::vector<detail::KernelLight> kl(eye.size());
+  const detail::KernelLighting kernel_lighting = detail::kernel_lighting(setup, kl.data());
+  constexpr int n = 256;
+  std::vector<float> columns(std::size_t(n) * 10);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (float& c : columns) c = u(rng);
+  float material[detail::kMaterialFloats];
+  detail::pack_material(detail::surface_of(Material{}), material);
+  detail::KernelSurface surf{};
+  for (int c = 0; c < 3; ++c) {
+    surf.position[c] = columns.data() + c * n;
+    surf.normal[c] = columns.data() + (3 + c) * n;
+  }
+  for (int c = 0; c < detail::kMaterialFloats; ++c) surf.material[c] = material + c;
+  surf.material_stride = 0;
+  surf.normal_sign = 1.0f;
+  surf.normalize_normals = 1;
+  std::vector<float> out(std::size_t(n) * 4);
+  const detail::KernelOutput o{{out.data(), out.data() + n, out.data() + 2 * n, out.data() + 3 * n}};
+  const detail::Kernels& k = detail::kernels();
+  for (auto _ : state) {
+    k.light_points(kernel_lighting, surf, n, o);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["Mpix/s"] = benchmark::Counter(double(n) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(k.isa);
+}
+BENCHMARK(BM_PixelLighting)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
