@@ -241,9 +241,14 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& st, cons
                  float(lambda_dy[0] * value[0] + lambda_dy[1] * value[1] + lambda_dy[2] * value[2])};
   };
   t->z = plane(z);
-  t->inv_w = plane(iw);
-  t->bw1 = Plane{float(lambda0[1] * iw[1]), float(lambda_dx[1] * iw[1]), float(lambda_dy[1] * iw[1])};
-  t->bw2 = Plane{float(lambda0[2] * iw[2]), float(lambda_dx[2] * iw[2]), float(lambda_dy[2] * iw[2])};
+  if (st.shading == Shading::Flat) {
+    // Nothing is interpolated: flat triangles read only depth and the flat colour.
+    t->inv_w = t->bw1 = t->bw2 = Plane{0.0f, 0.0f, 0.0f};
+  } else {
+    t->inv_w = plane(iw);
+    t->bw1 = Plane{float(lambda0[1] * iw[1]), float(lambda_dx[1] * iw[1]), float(lambda_dy[1] * iw[1])};
+    t->bw2 = Plane{float(lambda0[2] * iw[2]), float(lambda_dx[2] * iw[2]), float(lambda_dy[2] * iw[2])};
+  }
 
   // Attributes of the face this triangle shows.
   t->flat_color = glm::vec4(0.0f);
