@@ -1,6 +1,7 @@
 // Defines Assimp::aiAssertViolation in our program. libassimp calls it through the dynamic
 // symbol table, so this definition interposes the library's own (which prints and aborts); it
 // throws instead. Assimp >= 5.3 has setAiAssertHandler for this; Debian 12 ships 5.2.5.
+// In sanitizer builds it also tells LeakSanitizer to ignore libassimp's own leaks.
 #include "io/assimp_assert.hpp"
 
 #include <string>
@@ -18,6 +19,15 @@ void aiAssertViolation(const char* failed_expression, const char* file, int line
 }
 
 }  // namespace Assimp
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer's built-in suppressions (a hook the sanitizer runtime calls at start-up).
+// libassimp 5.2.5 leaks on some of its own paths (the AMF reader on every file, the LWO and IRR
+// readers when they fail): reports about memory it allocated and lost are Assimp's to fix, and
+// would otherwise turn every such import into an abort of the worker at exit.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+#endif
 
 namespace shade::io {
 

@@ -132,6 +132,43 @@ void fit_depth_range(ViewPlacement& view, const BoundingSphere& sphere) {
   view.z_far = float(z_far);
 }
 
+AutoFrame face_the_lights(const AutoFrame& frame, const BoundingSphere& sphere, UpAxis axis,
+                          std::span<const Light> lights) {
+  if (!sphere.valid) return frame;
+  const glm::dvec3 up(up_vector(axis));
+  const glm::dvec3 back = back_vector(axis);
+  const glm::dvec3 right = glm::cross(up, back);
+  const glm::dvec3 center(sphere.center);
+  glm::dvec3 sum(0.0);
+  double total = 0.0;
+  for (const Light& l : lights) {
+    if (l.eye_space) continue;
+    const glm::dvec4 p(l.position);
+    glm::dvec3 towards = glm::dvec3(p);
+    double weight = std::max({double(l.diffuse.r), double(l.diffuse.g), double(l.diffuse.b), 0.0});
+    if (p.w != 0.0) {
+      towards = glm::dvec3(p) / p.w - center;
+      const double d = glm::length(towards);
+      const double k = double(l.constant_attenuation) + double(l.linear_attenuation) * d +
+                       double(l.quadratic_attenuation) * d * d;
+      weight = k > 0.0 ? weight / k : weight;
+    }
+    const double length = glm::length(towards);
+    if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(weight)) continue;
+    sum += weight * towards / length;
+    total += weight;
+  }
+  const glm::dvec3 across(glm::dot(sum, back), glm::dot(sum, right), 0.0);
+  const double across_length = glm::length(across);
+  if (!(total > 0.0) || across_length < 0.25 * total) return frame;
+  const double lights_azimuth = std::atan2(across.y, across.x);
+  const double view_azimuth = double(frame.azimuth_degrees) * kRadiansPerDegree;
+  if (std::cos(view_azimuth - lights_azimuth) >= 0.5) return frame;
+  AutoFrame turned = frame;
+  turned.azimuth_degrees = float(lights_azimuth / kRadiansPerDegree + 30.0);
+  return turned;
+}
+
 Expected<ViewPlacement> frame_sphere(const BoundingSphere& sphere, UpAxis axis, const AutoFrame& frame, float aspect) {
   if (!sphere.valid) return Status::error("nothing to frame: the scene has no vertex");
   const glm::dvec3 up(up_vector(axis));
@@ -255,10 +292,14 @@ std::optional<ViewPlacement> view_from_file_camera(const FileCamera& camera, flo
     float fovy = 0.0f;
     const float fov = camera.fov_degrees;
     if (fov >= 1.0f && fov <= 170.0f && std::isfinite(fov)) {
-      fovy = camera.fov_is_vertical
-                 ? fov
-                 : float(2.0 * std::atan(std::tan(0.5 * double(fov) * kRadiansPerDegree) / double(aspect)) /
-                         kRadiansPerDegree);
+      const double stated = std::tan(0.5 * double(fov) * kRadiansPerDegree);
+      double ty = camera.fov_is_vertical ? stated : stated / double(aspect);
+      if (camera.aspect > 0.0f) {
+        const double frame_tx = camera.fov_is_vertical ? stated * double(camera.aspect) : stated;
+        const double frame_ty = camera.fov_is_vertical ? stated : stated / double(camera.aspect);
+        ty = std::max(frame_ty, frame_tx / double(aspect));
+      }
+      fovy = float(2.0 * std::atan(ty) / kRadiansPerDegree);
     }
     if (!(fovy >= 1.0f && fovy <= 170.0f)) {
       notes.push_back(who + ": field of view " + std::to_string(fov) + " degrees is unusable; using " +

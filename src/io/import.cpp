@@ -24,6 +24,7 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <span>
 #include <unordered_map>
 
 namespace shade::io {
@@ -132,8 +133,14 @@ Status check_structure(const aiScene& scene) {
   return Status::success();
 }
 
-struct BuiltMesh {
+// What one aiMesh becomes: up to three meshes (Assimp keeps triangles, lines and points of
+// a mesh together), each drawn lit (it has normals) or unlit.
+struct BuiltPart {
   std::shared_ptr<const Mesh> mesh;
+  bool lit = true;
+};
+struct BuiltMesh {
+  std::vector<BuiltPart> parts;
   std::size_t material = 0;
 };
 
@@ -159,7 +166,12 @@ public:
       for (std::string& note : mapped.notes) out_.notes.push_back(std::move(note));
       materials_.push_back(std::move(mapped));
     }
-    if (materials_.empty()) materials_.push_back(map_material(MaterialFacts{}));
+    if (materials_.empty()) {
+      MappedMaterial none;
+      none.material = default_model_material();
+      none.unlit_color = none.material.diffuse;
+      materials_.push_back(none);
+    }
     out_.stats.materials = scene_.mNumMaterials;
   }
 
@@ -180,7 +192,7 @@ public:
     }
     for (unsigned i = 0; i < node->mNumMeshes && node->mMeshes; ++i) {
       const unsigned index = node->mMeshes[i];
-      if (index >= meshes_.size() || !meshes_[index].mesh) continue;
+      if (index >= meshes_.size() || meshes_[index].parts.empty()) continue;
       if (out_.objects.size() >= kMaxInstances) {
         if (!instances_warned_) out_.warnings.push_back("more than " + std::to_string(kMaxInstances) + " mesh instances; the rest are not drawn");
         instances_warned_ = true;
@@ -195,7 +207,7 @@ public:
   // No root node: every mesh once, untransformed.
   void add_all_meshes_untransformed() {
     for (const BuiltMesh& built : meshes_)
-      if (built.mesh) add_instance(built, glm::mat4(1.0f));
+      if (!built.parts.empty()) add_instance(built, glm::mat4(1.0f));
   }
 
   void build_lights() {
@@ -233,6 +245,8 @@ public:
       c.eye = glm::vec3(world * local);
       c.forward = glm::mat3(world) * glm::vec3(camera->mLookAt.x, camera->mLookAt.y, camera->mLookAt.z);
       c.up = glm::mat3(world) * glm::vec3(camera->mUp.x, camera->mUp.y, camera->mUp.z);
+      if (std::isfinite(camera->mAspect) && camera->mAspect >= 0.01f && camera->mAspect <= 100.0f)
+        c.aspect = camera->mAspect;
       if (camera->mOrthographicWidth > 0.0f) {
         c.orthographic = true;
         c.orthographic_half_width = camera->mOrthographicWidth;
@@ -268,75 +282,126 @@ private:
     built.material = mesh.mMaterialIndex < materials_.size() ? mesh.mMaterialIndex : 0;
     const std::string name = mesh.mName.length > 0 ? "mesh '" + std::string(mesh.mName.C_Str()) + "'"
                                                    : "mesh " + std::to_string(index);
-    std::vector<std::uint32_t> triangles;
+    std::vector<std::uint32_t> triangles, lines, points;
     triangles.reserve(std::size_t(mesh.mNumFaces) * 3);
-    std::size_t lines = 0, points = 0, polygons = 0;
+    std::size_t polygons = 0;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices == 3)
         triangles.insert(triangles.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
       else if (face.mNumIndices == 2)
-        ++lines;
+        lines.insert(lines.end(), {face.mIndices[0], face.mIndices[1]});
       else if (face.mNumIndices == 1)
-        ++points;
+        points.push_back(face.mIndices[0]);
       else if (face.mNumIndices > 3)
         ++polygons;  // Triangulate left it (it cannot fail silently, but never trust)
     }
-    out_.stats.lines += lines;
-    out_.stats.points += points;
     if (polygons > 0) out_.warnings.push_back(name + ": " + std::to_string(polygons) + " polygons could not be triangulated");
-    if (triangles.empty() || mesh.mNumVertices == 0) return built;
+    if (mesh.mNumVertices == 0) return built;
+    if (mesh.mNumFaces == 0) {
+      // Vertices without faces: a point cloud (a scan as PLY, glmark2's jellyfish).
+      points.resize(mesh.mNumVertices);
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v) points[v] = v;
+      out_.notes.push_back(name + ": no faces; its " + std::to_string(mesh.mNumVertices) + " vertices drawn as points");
+    }
 
     static_assert(sizeof(aiVector3D) == sizeof(glm::vec3) && sizeof(aiColor4D) == sizeof(glm::vec4));
-    TriangleSoup soup;
-    soup.positions = {reinterpret_cast<const glm::vec3*>(mesh.mVertices), mesh.mNumVertices};
-    if (mesh.mNormals) soup.normals = {reinterpret_cast<const glm::vec3*>(mesh.mNormals), mesh.mNumVertices};
-    if (mesh.mColors[0]) soup.colors = {reinterpret_cast<const glm::vec4*>(mesh.mColors[0]), mesh.mNumVertices};
-    soup.triangles = triangles;
-    MeshBuildResult result = build_mesh(soup, options_.mesh);
+    const std::span<const glm::vec3> positions(reinterpret_cast<const glm::vec3*>(mesh.mVertices), mesh.mNumVertices);
+    std::span<const glm::vec3> normals;
+    if (mesh.mNormals) normals = {reinterpret_cast<const glm::vec3*>(mesh.mNormals), mesh.mNumVertices};
+    std::span<const glm::vec4> colors;
+    if (mesh.mColors[0]) {
+      colors = {reinterpret_cast<const glm::vec4*>(mesh.mColors[0]), mesh.mNumVertices};
+      const VertexColors check = check_vertex_colors(colors);
+      if (check != VertexColors::Usable) {
+        out_.warnings.push_back(name + (check == VertexColors::NotFiniteOrNegative
+                                            ? ": vertex colours are NaN, infinite or negative; ignored"
+                                            : ": vertex colours are all (0, 0, 0, 0), never set; ignored"));
+        colors = {};
+      }
+    }
 
-    out_.stats.dropped_nonfinite += result.dropped_nonfinite;
-    out_.stats.dropped_degenerate += result.dropped_degenerate;
-    out_.stats.dropped_out_of_range += result.dropped_out_of_range;
-    if (result.dropped_nonfinite > 0)
-      out_.warnings.push_back(name + ": " + std::to_string(result.dropped_nonfinite) +
-                              " triangles with a NaN or infinite vertex not drawn");
-    if (result.dropped_out_of_range > 0)
-      out_.warnings.push_back(name + ": " + std::to_string(result.dropped_out_of_range) +
-                              " triangles with an out-of-range index not drawn");
-    if (result.dropped_degenerate > 0)
-      out_.notes.push_back(name + ": " + std::to_string(result.dropped_degenerate) + " zero-area triangles removed");
-    if (result.bad_file_normals > 0)
-      out_.warnings.push_back(name + ": " + std::to_string(result.bad_file_normals) +
-                              " normals are NaN, infinite or zero; the mesh's normals were generated");
-    if (result.generated_normals) ++out_.stats.generated_normal_meshes;
-    if (result.mesh.indices.empty()) return built;
+    if (!triangles.empty()) {
+      TriangleSoup soup;
+      soup.positions = positions;
+      soup.normals = normals;
+      soup.colors = colors;
+      soup.triangles = triangles;
+      MeshBuildResult result = build_mesh(soup, options_.mesh);
+      out_.stats.dropped_nonfinite += result.dropped_nonfinite;
+      out_.stats.dropped_degenerate += result.dropped_degenerate;
+      out_.stats.dropped_out_of_range += result.dropped_out_of_range;
+      if (result.dropped_nonfinite > 0)
+        out_.warnings.push_back(name + ": " + std::to_string(result.dropped_nonfinite) +
+                                " triangles with a NaN or infinite vertex not drawn");
+      if (result.dropped_out_of_range > 0)
+        out_.warnings.push_back(name + ": " + std::to_string(result.dropped_out_of_range) +
+                                " triangles with an out-of-range index not drawn");
+      if (result.dropped_degenerate > 0)
+        out_.notes.push_back(name + ": " + std::to_string(result.dropped_degenerate) + " zero-area triangles removed");
+      if (result.turned_to_normals > 0)
+        out_.notes.push_back(name + ": " + std::to_string(result.turned_to_normals) +
+                             " triangles turned around to face the way their normals point");
+      if (result.bad_file_normals > 0 && !options_.mesh.flat_normals)
+        out_.warnings.push_back(name + ": " + std::to_string(result.bad_file_normals) +
+                                " normals are NaN, infinite or zero; the mesh's normals were generated");
+      if (result.generated_normals) ++out_.stats.generated_normal_meshes;
+      if (!result.mesh.indices.empty()) {
+        out_.stats.triangles += result.mesh.indices.size() / 3;
+        add_part(built, std::move(result.mesh), true);
+      }
+    }
+    for (const Primitive primitive : {Primitive::Lines, Primitive::Points}) {
+      const std::vector<std::uint32_t>& indices = primitive == Primitive::Lines ? lines : points;
+      if (indices.empty()) continue;
+      PrimitiveBuildResult result = build_primitives(primitive, positions, normals, colors, indices);
+      const char* what = primitive == Primitive::Lines ? " lines" : " points";
+      const std::size_t dropped = result.dropped_nonfinite + result.dropped_out_of_range;
+      out_.stats.dropped_nonfinite += result.dropped_nonfinite;
+      out_.stats.dropped_out_of_range += result.dropped_out_of_range;
+      if (dropped > 0)
+        out_.warnings.push_back(name + ": " + std::to_string(dropped) + what +
+                                " with a NaN, infinite or out-of-range vertex not drawn");
+      if (result.dropped_degenerate > 0)
+        out_.notes.push_back(name + ": " + std::to_string(result.dropped_degenerate) + " lines of zero length removed");
+      if (result.mesh.indices.empty()) continue;
+      (primitive == Primitive::Lines ? out_.stats.lines : out_.stats.points) +=
+          result.mesh.indices.size() / (primitive == Primitive::Lines ? 2 : 1);
+      // Without normals a line or a point has no side to light: drawn in its colour.
+      const bool lit = !result.mesh.normals.empty();
+      add_part(built, std::move(result.mesh), lit);
+    }
+    if (!built.parts.empty()) out_.stats.meshes += 1;
+    return built;
+  }
 
+  // Counts `m` and adds it to `built`; an unlit part without vertex colours gets the colour its
+  // material shows unlit (lighting off draws vertex colours).
+  void add_part(BuiltMesh& built, Mesh m, bool lit) {
     const MappedMaterial& material = materials_[built.material];
-    Mesh& m = result.mesh;
     if (!m.colors.empty() && format_ == SourceFormat::Gltf) {
       // glTF: COLOR_0 multiplies the base colour (here the mapped diffuse).
       for (glm::vec4& c : m.colors) c *= material.material.diffuse;
     }
-    if (!material.lit && m.colors.empty()) m.colors.assign(m.positions.size(), material.unlit_color);
-    out_.stats.meshes += 1;
-    out_.stats.triangles += m.indices.size() / 3;
+    lit = lit && material.lit;
+    if (!lit && m.colors.empty()) m.colors.assign(m.positions.size(), material.unlit_color);
     out_.stats.vertices += m.positions.size();
-    built.mesh = std::make_shared<const Mesh>(std::move(m));
-    return built;
+    built.parts.push_back({std::make_shared<const Mesh>(std::move(m)), lit});
   }
 
   void add_instance(const BuiltMesh& built, const glm::mat4& world) {
     const MappedMaterial& material = materials_[built.material];
-    SceneObject object;
-    object.mesh = built.mesh;
-    object.world_from_object = world;
-    object.front_material = material.material;
-    object.back_material = material.material;
-    object.lighting = material.lit;
-    if (!built.mesh->colors.empty() && material.lit)
-      object.color_material = ColorMaterial{true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
-    out_.objects.push_back(std::move(object));
+    for (const BuiltPart& part : built.parts) {
+      SceneObject object;
+      object.mesh = part.mesh;
+      object.world_from_object = world;
+      object.front_material = material.material;
+      object.back_material = material.material;
+      object.lighting = part.lit;
+      if (!part.mesh->colors.empty() && part.lit)
+        object.color_material = ColorMaterial{true, Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse};
+      out_.objects.push_back(std::move(object));
+    }
     ++out_.stats.instances;
   }
 
@@ -353,32 +418,26 @@ private:
   bool instances_warned_ = false;
 };
 
-std::string no_triangles_message(const aiScene& scene, const ImportStats& stats) {
+std::string nothing_to_draw_message(const aiScene& scene, const ImportStats& stats) {
   std::string detail;
   const std::size_t dropped = stats.dropped_nonfinite + stats.dropped_degenerate + stats.dropped_out_of_range;
-  std::size_t vertices = 0, faces = 0;
-  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-    vertices += scene.mMeshes[m]->mNumVertices;
-    faces += scene.mMeshes[m]->mNumFaces;
-  }
-  if (stats.lines > 0 || stats.points > 0) {
-    detail = " (it has " + std::to_string(stats.lines) + " lines and " + std::to_string(stats.points) +
-             " points; shade draws triangles only so far)";
-  } else if (dropped > 0) {
-    detail = " (of its " + std::to_string(dropped) + " triangles, " + std::to_string(stats.dropped_nonfinite) +
-             " have a NaN or infinite vertex, " + std::to_string(stats.dropped_degenerate) + " zero area, " +
+  std::size_t vertices = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) vertices += scene.mMeshes[m]->mNumVertices;
+  if (dropped > 0) {
+    detail = " (of its " + std::to_string(dropped) + " primitives, " + std::to_string(stats.dropped_nonfinite) +
+             " have a NaN or infinite vertex, " + std::to_string(stats.dropped_degenerate) + " zero size, " +
              std::to_string(stats.dropped_out_of_range) + " an out-of-range index)";
   } else if (scene.mNumMeshes == 0 && (scene.mNumLights > 0 || scene.mNumCameras > 0)) {
     detail = " (it holds only " + std::to_string(scene.mNumLights) + " lights and " +
              std::to_string(scene.mNumCameras) + " cameras)";
   } else if (scene.mNumMeshes == 0) {
     detail = " (no meshes)";
-  } else if (faces == 0) {
-    detail = " (its meshes have " + std::to_string(vertices) + " vertices but no faces: a point cloud)";
+  } else if (vertices == 0) {
+    detail = " (its meshes have no vertices)";
   } else {
     detail = " (its meshes are not used by its node graph)";
   }
-  return "has no triangles to draw" + detail;
+  return "has nothing to draw" + detail;
 }
 
 }  // namespace
@@ -426,8 +485,8 @@ Expected<ImportedModel> import_model(const std::string& path, const ImportOption
       model.notes.push_back("the file has no node graph; its meshes are drawn untransformed");
       builder.add_all_meshes_untransformed();
     }
-    if (model.objects.empty() && options.require_triangles)
-      return Status::error(no_triangles_message(*scene, model.stats));
+    if (model.objects.empty() && options.require_geometry)
+      return Status::error(nothing_to_draw_message(*scene, model.stats));
     builder.build_lights();
     builder.build_cameras();
   } catch (const std::bad_alloc&) {
@@ -435,9 +494,6 @@ Expected<ImportedModel> import_model(const std::string& path, const ImportOption
   } catch (const std::exception& e) {
     return Status::error("cannot be imported: " + one_line(e.what()));
   }
-  if (model.stats.lines > 0 || model.stats.points > 0)
-    model.warnings.push_back(std::to_string(model.stats.lines) + " lines and " + std::to_string(model.stats.points) +
-                             " points not drawn (shade draws triangles only so far)");
   for (std::string& line : log.lines) model.notes.push_back(std::move(line));
   return model;
 }

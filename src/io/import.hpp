@@ -1,6 +1,7 @@
-// Reads a model file through Assimp into shade's scene vocabulary: one SceneObject per mesh
-// instance of the node graph (node transforms in world_from_object), materials mapped by
-// material_map.hpp, the file's lights in world coordinates (light_map.hpp) and its cameras.
+// Reads a model file through Assimp into shade's scene vocabulary: per mesh instance of the
+// node graph one SceneObject for its triangles and one each for its lines and points, if any
+// (node transforms in world_from_object), materials mapped by material_map.hpp, the file's
+// lights in world coordinates (light_map.hpp) and its cameras.
 // Every failure is an Expected error whose message does not name the file (the caller does).
 #pragma once
 
@@ -26,20 +27,21 @@ struct ImportOptions {
   bool texture_colors = true;
   // Scales the colours of the file's lights.
   float light_intensity = 1.0f;
-  // Fail when the file has no triangle to draw. Off, a file of lights or cameras only imports.
-  bool require_triangles = true;
+  // Fail when the file has nothing to draw (no triangle, line or point). Off, a file of lights
+  // or cameras only imports.
+  bool require_geometry = true;
 };
 
 struct ImportStats {
-  std::size_t meshes = 0;         // meshes with at least one triangle drawn
-  std::size_t instances = 0;      // objects (a mesh used by several nodes counts once each)
+  std::size_t meshes = 0;         // meshes with something drawn
+  std::size_t instances = 0;      // mesh instances (a mesh used by several nodes counts once each)
   std::size_t triangles = 0;      // over the meshes (not the instances), after filtering
   std::size_t vertices = 0;
   std::size_t materials = 0;
   std::size_t dropped_nonfinite = 0;
-  std::size_t dropped_degenerate = 0;
+  std::size_t dropped_degenerate = 0;  // zero-area triangles, zero-length lines
   std::size_t dropped_out_of_range = 0;
-  std::size_t lines = 0;   // not drawn: shade rasterizes triangles only for now
+  std::size_t lines = 0;   // drawn, lit when the file gives them normals, else in their colour
   std::size_t points = 0;  // likewise
   std::size_t generated_normal_meshes = 0;
 };

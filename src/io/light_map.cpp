@@ -107,6 +107,13 @@ Attenuation guard_attenuation(SourceFormat format, Attenuation a, const std::str
       v = 0.0f;
     }
   };
+  if (format != SourceFormat::Collada && format != SourceFormat::Gltf && a.constant == 0.0f && a.linear == 1.0f &&
+      a.quadratic == 0.0f) {
+    // aiLight's own default, which the readers of formats without attenuation (NFF, OpenGEX,
+    // AC3D, ...) leave in place: 1/d would dim their lights with distance in scene units.
+    notes.push_back(who + ": attenuation (0, 1, 0), Assimp's default, read as none (1, 0, 0)");
+    return {1.0f, 0.0f, 0.0f};
+  }
   clean_term(a.constant, "constant");
   clean_term(a.linear, "linear");
   clean_term(a.quadratic, "quadratic");
@@ -126,10 +133,22 @@ Attenuation guard_attenuation(SourceFormat format, Attenuation a, const std::str
 MappedLight map_light(const LightFacts& f, const glm::mat4& world_from_light, SourceFormat format, float intensity) {
   MappedLight out;
   const std::string who = "light '" + f.name + "'";
-  const glm::vec3 ambient = (format == SourceFormat::Gltf ? glm::vec3(0.0f) : f.ambient) * intensity;
+  // A light's own ambient colour: glTF has none (Assimp copies colour x intensity into it), and
+  // Assimp's Blender reader copies the colour likewise; an ambient equal to the diffuse colour is
+  // such a copy (a light that lit the whole scene with its full colour would wash it out).
+  const bool copied_ambient = format == SourceFormat::Gltf || (f.ambient == f.diffuse && f.ambient != glm::vec3(0.0f));
+  if (copied_ambient && format != SourceFormat::Gltf && f.kind != LightKind::Ambient)
+    out.notes.push_back(who + ": ambient colour equal to the diffuse one, a reader's copy; not used");
+  const glm::vec3 ambient = (copied_ambient && f.kind != LightKind::Ambient ? glm::vec3(0.0f) : f.ambient) * intensity;
   const glm::vec3 diffuse = f.diffuse * intensity, specular = f.specular * intensity;
   if (!finite(ambient) || !finite(diffuse) || !finite(specular)) {
     out.notes.push_back(who + ": a colour is NaN or infinite; light ignored");
+    return out;
+  }
+  if (ambient == glm::vec3(0.0f) && diffuse == glm::vec3(0.0f) && specular == glm::vec3(0.0f)) {
+    // Black lights light nothing, yet would keep the default rig away (OpenGEX files arrive
+    // with black lights, Quick3D's default light is black).
+    out.notes.push_back(who + ": no colour (black); ignored");
     return out;
   }
   if (f.kind == LightKind::Ambient) {

@@ -60,9 +60,11 @@ struct Attenuation {
 // k0 = 0, and infinity times a zero term is NaN.
 inline constexpr float kMinConstantAttenuation = 1e-3f;
 
-// NaN, infinite or negative terms become 0; all zero becomes (1,0,0) (no attenuation); FBX's
-// constant term is raised to 1 (Assimp's FBX attenuation is unreliable, assimp#4948); a zero
-// constant with other terms set becomes kMinConstantAttenuation. `notes` gets a line per change.
+// (0,1,0), aiLight's default, which readers of formats without attenuation leave in place,
+// becomes (1,0,0) except from Collada and glTF (which state theirs); NaN, infinite or negative
+// terms become 0; all zero becomes (1,0,0) (no attenuation); FBX's constant term is raised to 1
+// (Assimp's FBX attenuation is unreliable, assimp#4948); a zero constant with other terms set
+// becomes kMinConstantAttenuation. `notes` gets a line per change.
 Attenuation guard_attenuation(SourceFormat format, Attenuation in, const std::string& who,
                               std::vector<std::string>& notes);
 
@@ -73,8 +75,10 @@ struct MappedLight {
 };
 
 // `world_from_light`: the global transform of the light's node. `intensity` scales the colours.
+// A light whose colours are all black after that is ignored (with a note).
 // glTF lights lose their ambient colour: Assimp copies colour x intensity into it, but
-// KHR_lights_punctual lights have no ambient term.
+// KHR_lights_punctual lights have no ambient term; so do lights of other formats whose ambient
+// equals their diffuse colour (Assimp's Blender reader makes the same copy).
 MappedLight map_light(const LightFacts& facts, const glm::mat4& world_from_light, SourceFormat format,
                       float intensity = 1.0f);
 

@@ -91,9 +91,25 @@ Material phong_from_metallic_roughness(glm::vec4 base_color, float metallic, flo
   return out;
 }
 
+bool is_made_up_material(const std::string& name) { return name == AI_DEFAULT_MATERIAL_NAME || name == "%%%DEFAULT"; }
+
+Material default_model_material() {
+  Material m;
+  m.diffuse = m.ambient = {0.7f, 0.7f, 0.7f, 1.0f};
+  m.specular = {0.25f, 0.25f, 0.25f, 1.0f};
+  m.shininess = 24.0f;
+  return m;
+}
+
 MappedMaterial map_material(const MaterialFacts& f) {
   MappedMaterial out;
   const std::string who = f.name.empty() ? "a material" : "material '" + f.name + "'";
+  if (is_made_up_material(f.name) && !f.texture_average) {
+    out.material = default_model_material();
+    out.unlit_color = out.material.diffuse;
+    out.notes.push_back(who + " was made up by the reader (the file has none): shade's default material used");
+    return out;
+  }
   const glm::vec4 texture = f.texture_average.value_or(glm::vec4(1.0f));
   const glm::vec3 emissive = glm::vec3(f.emissive.value_or(glm::vec4(0.0f))) * f.emissive_intensity.value_or(1.0f);
   out.lit = f.shading_model != aiShadingMode_NoShading;

@@ -44,6 +44,17 @@ struct MappedMaterial {
 // exponent 0 the specular colour would cover the whole lit side (spec section 5, 0^0 = 1).
 inline constexpr float kDefaultShininess = 16.0f;
 
+// Materials Assimp's readers make up when a file gives none: AI_DEFAULT_MATERIAL_NAME
+// ("DefaultMaterial") and the 3DS reader's "%%%DEFAULT". Their colours differ per reader (0.6
+// grey without ambient for OBJ, 0.3 grey for 3DS, white with a white highlight for STL), so they
+// are replaced by default_model_material(): a model without materials looks the same in every
+// format.
+bool is_made_up_material(const std::string& name);
+
+// A light clay grey with a soft highlight, bright under the default rig without clipping:
+//   ambient = diffuse = (0.7, 0.7, 0.7, 1), specular (0.25, 0.25, 0.25, 1), shininess 24.
+Material default_model_material();
+
 MappedMaterial map_material(const MaterialFacts& facts);
 
 // The nearest fixed-function material to glTF's metallic-roughness model (all inputs in

@@ -9,8 +9,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <string>
 
 namespace shade::io {
 
@@ -84,11 +86,32 @@ std::uint64_t physical_memory_bytes() {
   return std::uint64_t(pages) * std::uint64_t(page);
 }
 
+namespace {
+
+// The memory limit of this process's control group (cgroup v2, else v1), 0 when there is none:
+// in a container it is what the machine really has.
+std::uint64_t cgroup_memory_limit() {
+  for (const char* path : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+    std::ifstream in(path);
+    std::string value;
+    if (!(in >> value) || value == "max") continue;
+    char* end = nullptr;
+    const unsigned long long bytes = std::strtoull(value.c_str(), &end, 10);
+    // cgroup v1 reports "no limit" as a huge number (about 2^63).
+    if (end && *end == '\0' && bytes > 0 && bytes < (std::uint64_t(1) << 60)) return bytes;
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::uint64_t default_memory_limit() {
   constexpr std::uint64_t cap = std::uint64_t(8) << 30;
-  const std::uint64_t physical = physical_memory_bytes();
-  if (physical == 0) return cap;
-  return std::min(cap, physical / 4 * 3);
+  std::uint64_t available = physical_memory_bytes();
+  const std::uint64_t cgroup = cgroup_memory_limit();
+  if (cgroup > 0 && (available == 0 || cgroup < available)) available = cgroup;
+  if (available == 0) return cap;
+  return std::min(cap, available / 4 * 3);
 }
 
 bool address_space_limit_available() {

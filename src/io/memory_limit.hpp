@@ -24,7 +24,8 @@ std::string format_bytes(std::uint64_t bytes);
 
 std::uint64_t physical_memory_bytes();
 
-// The --max-memory default: 3/4 of the physical memory, at most 8 GiB.
+// The --max-memory default: 3/4 of the physical memory (or of the control group's limit, in a
+// container, when that is lower), at most 8 GiB.
 std::uint64_t default_memory_limit();
 
 // False in a sanitizer build: AddressSanitizer reserves terabytes of address space for its

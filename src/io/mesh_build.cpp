@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 
 namespace shade::io {
@@ -166,12 +167,11 @@ MeshBuildResult build_mesh(const TriangleSoup& soup, const MeshBuildOptions& opt
     kept.insert(kept.end(), {a, b, c});
   }
 
-  // 2. One normal per corner.
-  std::vector<glm::vec3> corner_normal(kept.size());
-  bool use_file_normals = has_normals && !options.flat_normals;
-  if (use_file_normals) {
-    // One bad normal (NaN, infinite, zero) spoils its neighbourhood's shading; the mesh's
-    // normals are then generated as if the file had none.
+  // 2. The file's normals, when every one the kept triangles use is finite and non-zero: one
+  // bad normal (NaN, infinite, zero) spoils its neighbourhood's shading, so the mesh's normals
+  // are then generated as if the file had none.
+  bool file_normals_usable = has_normals;
+  if (has_normals) {
     std::vector<bool> seen(n, false);
     for (std::uint32_t v : kept) {
       if (seen[v]) continue;
@@ -180,22 +180,40 @@ MeshBuildResult build_mesh(const TriangleSoup& soup, const MeshBuildOptions& opt
       const float length = glm::length(nv);
       if (!finite(nv) || !std::isfinite(length) || !(length > 1e-20f)) ++result.bad_file_normals;
     }
-    if (result.bad_file_normals > 0) use_file_normals = false;
+    file_normals_usable = result.bad_file_normals == 0;
   }
+  // A triangle whose winding says it faces away from its normals (the face normal against the
+  // sum of its unit vertex normals) is turned around: the normals are the deliberate part of
+  // the data (heightfields, STL facets and left-handed formats often wind the other way), and
+  // two-sided lighting and culling decide the side by the winding.
+  if (file_normals_usable) {
+    for (std::size_t t = 0; t < kept.size(); t += 3) {
+      const dvec3 face = face_cross(soup.positions[kept[t]], soup.positions[kept[t + 1]], soup.positions[kept[t + 2]]);
+      const dvec3 normals = glm::normalize(to_d(soup.normals[kept[t]])) + glm::normalize(to_d(soup.normals[kept[t + 1]])) +
+                            glm::normalize(to_d(soup.normals[kept[t + 2]]));
+      if (glm::dot(face, normals) < 0.0) {
+        std::swap(kept[t + 1], kept[t + 2]);
+        ++result.turned_to_normals;
+      }
+    }
+  }
+
+  // 3. One normal per corner.
+  std::vector<glm::vec3> corner_normal(kept.size());
   if (options.flat_normals) {
     for (std::size_t t = 0; t < kept.size(); t += 3) {
       const glm::vec3 fn(glm::normalize(face_cross(soup.positions[kept[t]], soup.positions[kept[t + 1]],
                                                    soup.positions[kept[t + 2]])));
       corner_normal[t] = corner_normal[t + 1] = corner_normal[t + 2] = fn;
     }
-  } else if (use_file_normals) {
+  } else if (file_normals_usable) {
     for (std::size_t i = 0; i < kept.size(); ++i) corner_normal[i] = glm::normalize(soup.normals[kept[i]]);
   } else {
     corner_normal = smooth_corner_normals(soup.positions, kept, options.crease_angle_degrees);
     result.generated_normals = true;
   }
 
-  // 3. Corners become vertices; identical ones are shared.
+  // 4. Corners become vertices; identical ones are shared.
   Mesh& mesh = result.mesh;
   mesh.primitive = Primitive::Triangles;
   mesh.indices.reserve(kept.size());
@@ -216,6 +234,78 @@ MeshBuildResult build_mesh(const TriangleSoup& soup, const MeshBuildOptions& opt
     mesh.indices.push_back(it->second);
   }
   return result;
+}
+
+PrimitiveBuildResult build_primitives(Primitive primitive, std::span<const glm::vec3> positions,
+                                      std::span<const glm::vec3> normals, std::span<const glm::vec4> colors,
+                                      std::span<const std::uint32_t> indices) {
+  PrimitiveBuildResult result;
+  const std::size_t n = positions.size();
+  const std::size_t per = primitive == Primitive::Lines ? 2 : 1;
+  std::vector<std::uint32_t> kept;
+  kept.reserve(indices.size());
+  for (std::size_t p = 0; p + per <= indices.size(); p += per) {
+    bool in_range = true, is_finite = true;
+    for (std::size_t k = 0; k < per; ++k) {
+      in_range = in_range && indices[p + k] < n;
+      is_finite = is_finite && in_range && finite(positions[indices[p + k]]);
+    }
+    if (!in_range) {
+      ++result.dropped_out_of_range;
+      continue;
+    }
+    if (!is_finite) {
+      ++result.dropped_nonfinite;
+      continue;
+    }
+    if (per == 2 && position_key(positions[indices[p]]) == position_key(positions[indices[p + 1]])) {
+      ++result.dropped_degenerate;
+      continue;
+    }
+    kept.insert(kept.end(), indices.begin() + std::ptrdiff_t(p), indices.begin() + std::ptrdiff_t(p + per));
+  }
+  bool use_normals = normals.size() == n && n > 0;
+  for (std::size_t i = 0; i < kept.size() && use_normals; ++i) {
+    const float length = glm::length(normals[kept[i]]);
+    use_normals = finite(normals[kept[i]]) && std::isfinite(length) && length > 1e-20f;
+  }
+  const bool use_colors = colors.size() == n && n > 0;
+
+  // The vertices the kept primitives use, in their first use's order.
+  Mesh& mesh = result.mesh;
+  mesh.primitive = primitive;
+  std::vector<std::uint32_t> new_index(n, std::numeric_limits<std::uint32_t>::max());
+  mesh.indices.reserve(kept.size());
+  for (std::uint32_t v : kept) {
+    if (new_index[v] == std::numeric_limits<std::uint32_t>::max()) {
+      new_index[v] = std::uint32_t(mesh.positions.size());
+      mesh.positions.push_back(positions[v]);
+      if (use_normals) mesh.normals.push_back(glm::normalize(normals[v]));
+      if (use_colors) mesh.colors.push_back(colors[v]);
+    }
+    mesh.indices.push_back(new_index[v]);
+  }
+  return result;
+}
+
+Mesh with_reversed_winding(const Mesh& mesh) {
+  Mesh out = mesh;
+  if (out.indices.empty()) {
+    out.indices.resize(out.positions.size());
+    for (std::size_t i = 0; i < out.indices.size(); ++i) out.indices[i] = std::uint32_t(i);
+  }
+  for (std::size_t t = 0; t + 2 < out.indices.size(); t += 3) std::swap(out.indices[t + 1], out.indices[t + 2]);
+  return out;
+}
+
+VertexColors check_vertex_colors(std::span<const glm::vec4> colors) {
+  bool all_transparent_black = !colors.empty();
+  for (const glm::vec4& c : colors) {
+    for (int k = 0; k < 4; ++k)
+      if (!std::isfinite(c[k]) || c[k] < 0.0f) return VertexColors::NotFiniteOrNegative;
+    all_transparent_black = all_transparent_black && c == glm::vec4(0.0f);
+  }
+  return all_transparent_black ? VertexColors::AllTransparentBlack : VertexColors::Usable;
 }
 
 }  // namespace shade::io

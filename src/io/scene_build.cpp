@@ -1,11 +1,13 @@
 // Scene assembly and rendering (scene_build.hpp).
 #include "io/scene_build.hpp"
 
+#include "io/mesh_build.hpp"
 #include "io/rig.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace shade::io {
@@ -56,6 +58,21 @@ glm::mat4 fit_transform(const std::vector<SceneObject>& objects, float radius) {
 }
 
 bool drew_nothing(const Renderer& renderer) { return renderer.stats().triangles_drawn == 0; }
+
+// An object whose transform mirrors (a negative determinant: a negative scale in a node or a
+// scene file) shows its triangles wound the other way round, so that two-sided lighting would
+// light their outsides as back faces, with the normal turned in. Such objects draw a copy of
+// their mesh with the winding reversed (one copy per mesh, however many objects share it).
+void reverse_mirrored_winding(std::vector<SceneObject>& objects) {
+  std::map<const Mesh*, std::shared_ptr<const Mesh>> reversed;
+  for (SceneObject& o : objects) {
+    if (!o.mesh || o.mesh->primitive != Primitive::Triangles || !(glm::determinant(glm::mat3(o.world_from_object)) < 0.0f))
+      continue;
+    std::shared_ptr<const Mesh>& copy = reversed[o.mesh.get()];
+    if (!copy) copy = std::make_shared<const Mesh>(with_reversed_winding(*o.mesh));
+    o.mesh = copy;
+  }
+}
 
 }  // namespace
 
@@ -161,7 +178,7 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
           entry.crease_angle_degrees.value_or(s.crease_angle_degrees.value_or(options.mesh.crease_angle_degrees));
       options.mesh.flat_normals = entry.flat_normals.value_or(s.flat_normals.value_or(options.mesh.flat_normals));
       options.light_intensity = s.light_intensity.value_or(options.light_intensity);
-      options.require_triangles = !entry.geometry_optional;
+      options.require_geometry = !entry.geometry_optional;
       Expected<ImportedModel> model = import_model(entry.file, options);
       if (!model) return Status::error(entry.label.empty() ? model.message() : entry.label + ": " + model.message());
       objects = std::move(model->objects);
@@ -210,7 +227,8 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
     }
   }
 
-  if (scene.objects.empty()) return Status::error("the scene has no triangles to draw (its models hold none)");
+  if (scene.objects.empty()) return Status::error("the scene has nothing to draw (its models hold no geometry)");
+  reverse_mirrored_winding(scene.objects);
 
   // Lights.
   scene.lights = s.lights;
@@ -234,6 +252,8 @@ Expected<AssembledScene> assemble_scene(const SceneDescription& d, const ImportO
 
   // Camera.
   out.bounds = bounding_sphere(scene.objects);
+  if (!s.auto_frame && s.lights.empty() && !file_lights.empty())
+    out.auto_frame = face_the_lights(out.auto_frame, out.bounds, out.up, file_lights);
   const float aspect = float(out.width) / float(out.height);
   if (s.camera) {
     out.view = *s.camera;

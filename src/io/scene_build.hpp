@@ -1,8 +1,9 @@
 // Puts a picture together: the models of a SceneDescription (files through import_model, or
 // built-in shapes), their transforms and material overrides, the lights (given, from the files,
 // or the default rig), the camera (given, the first file camera, or auto-framed on the bounding
-// sphere) and the light model, into one shade::Scene; then renders it, falling back to
-// auto-framing when a file's camera sees nothing. Settings left unset take the defaults below.
+// sphere, turned towards the files' lights) and the light model, into one shade::Scene, with
+// mirrored objects' winding reversed; then renders it, falling back to auto-framing when a
+// file's camera sees nothing. Settings left unset take the defaults below.
 #pragma once
 
 #include "io/framing.hpp"

@@ -383,7 +383,7 @@ void parse_camera(const json& j, const std::string& path, PictureSettings& s) {
     if (v.eye == v.target) fail(child(path, "target"), "is the eye itself");
     v.up = optional_key(j, path, "up", get_direction).value_or(up_vector(s.up.value_or(UpAxis::PosY)));
     if (glm::length(glm::cross(v.target - v.eye, v.up)) == 0.0f) fail(child(path, "up"), "is along the view direction");
-    v.fovy_degrees = fov.value_or(40.0f);
+    v.fovy_degrees = fov.value_or(ViewPlacement{}.fovy_degrees);
     v.orthographic = projection == "orthographic";
     if (auto h = optional_key(j, path, "half_height", [](const json& x, const std::string& p) { return get_float(x, p, 1e-30, 1e30); })) {
       if (!v.orthographic) fail(child(path, "half_height"), "is for an orthographic projection");

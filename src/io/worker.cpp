@@ -9,6 +9,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define SHADE_WORKER_LEAK_CHECK 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SHADE_WORKER_LEAK_CHECK 1
+#endif
+#endif
+#if defined(SHADE_WORKER_LEAK_CHECK)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -21,8 +32,10 @@ namespace shade::io {
 
 namespace {
 
-// How often the parent samples the child's resident size (milliseconds).
+// How often the parent samples the child's resident size (milliseconds), and how often it looks
+// for the child's end once the child has closed its pipes (microseconds).
 constexpr int kWatchIntervalMs = 10;
+constexpr useconds_t kExitWatchIntervalUs = 500;
 
 void write_all(int fd, const char* data, std::size_t size) {
   while (size > 0) {
@@ -35,6 +48,13 @@ void write_all(int fd, const char* data, std::size_t size) {
     size -= std::size_t(n);
   }
 }
+
+#if defined(SHADE_WORKER_LEAK_CHECK)
+// LeakSanitizer's end-of-process check, on demand; it does nothing under detect_leaks=0.
+void check_for_leaks() { __lsan_do_leak_check(); }
+#else
+void check_for_leaks() {}
+#endif
 
 [[noreturn]] void run_child(const WorkerJob& job, const WorkerLimits& limits, int fd, int output_fd) {
   const int saved_stdout = ::dup(STDOUT_FILENO);
@@ -63,8 +83,11 @@ void write_all(int fd, const char* data, std::size_t size) {
   std::fflush(stdout);
   std::fflush(stderr);
   ::close(fd);
-  // exit, not _exit: leak checkers and stdio run their exit handlers in the child too.
-  std::exit(code);
+  // _exit, not exit, as a forked child that does not exec should: the exit handlers and static
+  // objects it shares with the parent are the parent's to run and destroy. The leak check that
+  // exit would run in a sanitizer build is run here instead.
+  check_for_leaks();
+  ::_exit(code);
 }
 
 }  // namespace
@@ -182,10 +205,11 @@ WorkerResult run_in_worker(const WorkerJob& job, const WorkerLimits& limits, con
   bool killed_for_memory = false, killed_for_time = false;
   int status = 0;
   for (;;) {
+    // Once the child has closed its pipes it is exiting: look again soon, not a whole interval.
     if (inbox.open())
       inbox.poll_once(kWatchIntervalMs, sink);
     else
-      ::usleep(kWatchIntervalMs * 1000);
+      ::usleep(kExitWatchIntervalUs);
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
     const std::uint64_t resident = resident_bytes(pid);
