@@ -24,3 +24,13 @@ list(REMOVE_ITEM SHADE_APP_SOURCES ${SHADE_DEMO_SOURCES})
 add_executable(shade_cli ${SHADE_APP_SOURCES})
 set_target_properties(shade_cli PROPERTIES OUTPUT_NAME shade RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(shade_cli PRIVATE shade_demo CLI11::CLI11 shade_warnings)
+# CLI11 is a large header-only library that four of the tool's sources include: compiled once.
+target_precompile_headers(shade_cli PRIVATE <CLI/CLI.hpp>)
+
+# `shade render` (issue 5): model files and scene files through shade_io.
+if(TARGET shade_io)
+  file(GLOB SHADE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+  target_sources(shade_cli PRIVATE ${SHADE_RENDER_SOURCES})
+  target_link_libraries(shade_cli PRIVATE shade_io)
+  target_compile_definitions(shade_cli PRIVATE SHADE_HAS_RENDER_COMMAND=1)
+endif()

@@ -1,6 +1,8 @@
 // Option checks and atomic PNG output shared by the commands of `shade` (see cli_support.hpp).
 #include "cli_support.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>

@@ -5,12 +5,17 @@
 
 #include <shade/shade.hpp>
 
-#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+// CLI11's header is slow to compile: declared here, included where options are added.
+namespace CLI {
+class App;
+class Validator;
+}  // namespace CLI
 
 namespace shade_cli {
 

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = shade_cli::kExitOk;
   shade_cli::add_demo_command(app, exit_code);
+#if defined(SHADE_HAS_RENDER_COMMAND)
+  shade_cli::add_render_command(app, exit_code);
+#endif
 
   try {
     app.parse(argc, argv);

@@ -1,15 +1,18 @@
-// `shade render FILE...`: renders model files or JSON scene files to PNG. Each input runs in its
-// own worker process (io/worker.hpp) under the memory limit, so a file that crashes Assimp,
-// exhausts memory or hangs fails alone; the parent shows progress (a bar on a terminal, a line
-// per file otherwise), the messages of each input, and a summary. Exit codes: 0 every input
-// rendered, 1 some failed, 2 a bad command line, 3 an input crashed its worker (a bug).
+// `shade render FILE...`: its options and their checks, and the run that renders model files or
+// JSON scene files to PNG. Each input runs in its own worker process (io/worker.hpp) under the
+// memory limit, so a file that crashes Assimp, exhausts memory or hangs fails alone; the parent
+// shows progress (a bar on a terminal, a line per file otherwise), the messages of each input,
+// and a summary. Exit codes: 0 every input rendered, 1 some failed, 2 a bad command line, 3 an
+// input crashed its worker (a bug).
 #include "commands.hpp"
 #include "render_job.hpp"
 #include "render_plan.hpp"
 
 #include "cli_support.hpp"
 
+#include "io/framing.hpp"
 #include "io/memory_limit.hpp"
+#include "io/scene_file.hpp"
 #include "io/worker.hpp"
 
 #include <sys/ioctl.h>
@@ -17,8 +20,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -96,6 +102,85 @@ private:
   std::size_t done_ = 0;
   std::string current_;
 };
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// Option checks for CLI11 (their messages follow "--option: ").
+CLI::Validator validator(std::function<std::string(const std::string&)> check, const std::string& name) {
+  return CLI::Validator([check](std::string& value) { return check(value); }, name, name);
+}
+
+CLI::Validator camera_check() {
+  return validator(
+      [](const std::string& v) {
+        std::string why;
+        // The --up axis is not known yet: make_plan checks the default up vector.
+        return parse_camera_option(v, std::nullopt, why) ? std::string() : why;
+      },
+      "EYE,TARGET[,UP[,FOV]]|auto");
+}
+
+CLI::Validator light_check() {
+  return validator(
+      [](const std::string& v) {
+        const auto light = parse_light_spec(v);
+        return light ? std::string() : quoted(v) + ": " + light.message();
+      },
+      "SPEC");
+}
+
+CLI::Validator color_check(std::size_t min_count, std::size_t max_count) {
+  return validator(
+      [min_count, max_count](const std::string& v) {
+        std::string why;
+        return parse_number_list(v, min_count, max_count, why) ? std::string() : why;
+      },
+      max_count == 4 ? "R,G,B[,A]" : "R,G,B");
+}
+
+CLI::Validator up_axis_check() {
+  return validator(
+      [](const std::string& v) {
+        return parse_up_axis(v) ? std::string() : quoted(v) + " is not one of +X, -X, +Y, -Y, +Z, -Z";
+      },
+      "AXIS");
+}
+
+CLI::Validator shard_check() {
+  return validator(
+      [](const std::string& v) {
+        std::string why;
+        return parse_shard_option(v, why) ? std::string() : why;
+      },
+      "I/N");
+}
+
+CLI::Validator byte_size_check() {
+  return validator(
+      [](const std::string& v) {
+        std::string why;
+        return parse_byte_size(v, why) ? std::string() : why;
+      },
+      "SIZE");
+}
+
+CLI::Validator number_check(double lo, double hi) {
+  auto text = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return std::string(buffer);
+  };
+  const std::string range = text(lo) + ".." + text(hi);
+  return validator(
+      [lo, hi, range](const std::string& v) {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x)) return quoted(v) + " is not a number";
+        if (x < lo || x > hi) return quoted(v) + " is outside " + range;
+        return std::string();
+      },
+      "NUMBER");
+}
 
 std::string seconds_text(double s) {
   char buffer[32];

@@ -28,7 +28,9 @@ std::string number(double v, int digits) {
 }
 
 std::string vec(const glm::vec3& v) {
-  return "(" + number(v.x, 4) + ", " + number(v.y, 4) + ", " + number(v.z, 4) + ")";
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.4g, %.4g, %.4g)", double(v.x), double(v.y), double(v.z));
+  return buffer;
 }
 
 // The label in a panel's top-left corner, white on a dark shadow (as `shade demo` draws it).
@@ -51,7 +53,9 @@ shade::Status label_panel(shade::Renderer& renderer, shade::Framebuffer& panel, 
 
 void describe(const AssembledScene& a, WorkerChannel& channel) {
   const ImportStats& s = a.stats;
-  channel.send('V', std::to_string(s.triangles) + " triangles, " + std::to_string(s.vertices) + " vertices in " +
+  const std::string lines = s.lines > 0 ? std::to_string(s.lines) + " lines, " : "";
+  const std::string points = s.points > 0 ? std::to_string(s.points) + " points, " : "";
+  channel.send('V', std::to_string(s.triangles) + " triangles, " + lines + points + std::to_string(s.vertices) + " vertices in " +
                         std::to_string(s.meshes) + " meshes (" + std::to_string(s.instances) + " instances), " +
                         std::to_string(s.materials) + " materials");
   if (s.generated_normal_meshes > 0)
@@ -180,8 +184,11 @@ int run_render_job(const RenderItem& item, const RenderPlan& plan, WorkerChannel
   for (std::size_t i = 0; i < outputs.size(); ++i)
     if (shade::Status st = outputs[i].commit(pngs[i]); !st) return fail(st.message());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  channel.send('R', std::to_string(montage ? 3 * width : width) + "x" + std::to_string(height) + ", " +
-                        std::to_string(a.stats.triangles) + " triangles, " + number(seconds, 3) + " s");
+  std::string drawn = std::to_string(a.stats.triangles) + " triangles";
+  if (a.stats.lines > 0) drawn += ", " + std::to_string(a.stats.lines) + " lines";
+  if (a.stats.points > 0) drawn += ", " + std::to_string(a.stats.points) + " points";
+  channel.send('R', std::to_string(montage ? 3 * width : width) + "x" + std::to_string(height) + ", " + drawn + ", " +
+                        number(seconds, 3) + " s");
   return 0;
 }
 

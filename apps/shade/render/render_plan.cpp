@@ -1,4 +1,4 @@
-// Option checks and the plan of `shade render` (render_plan.hpp).
+// The plan of `shade render` (render_plan.hpp).
 #include "render_plan.hpp"
 
 #include "cli_support.hpp"
@@ -16,7 +16,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <set>
 
 namespace shade_cli {
 
@@ -36,63 +35,6 @@ bool ends_with_png(const std::string& path) {
 }
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-// --camera: "auto", or eye,target[,up[,fov]] as 6, 9 or 10 numbers. `why` is set on failure.
-std::optional<std::optional<ViewPlacement>> parse_camera(const std::string& text, UpAxis up, std::string& why) {
-  if (lower(text) == "auto") return std::optional<ViewPlacement>{};
-  const auto v = parse_number_list(text, 6, 10, why);
-  if (!v) return std::nullopt;
-  if (v->size() != 6 && v->size() != 9 && v->size() != 10) {
-    why = quoted(text) + " has " + std::to_string(v->size()) +
-          " numbers; give eye and target (6), with up (9), and the vertical field of view in degrees (10), or auto";
-    return std::nullopt;
-  }
-  ViewPlacement view;
-  view.eye = {(*v)[0], (*v)[1], (*v)[2]};
-  view.target = {(*v)[3], (*v)[4], (*v)[5]};
-  view.up = v->size() >= 9 ? glm::vec3((*v)[6], (*v)[7], (*v)[8]) : up_vector(up);
-  if (v->size() == 10) view.fovy_degrees = (*v)[9];
-  if (view.eye == view.target) {
-    why = quoted(text) + ": the eye and the target are the same point";
-    return std::nullopt;
-  }
-  if (glm::length(glm::cross(view.target - view.eye, view.up)) == 0.0f) {
-    why = quoted(text) + ": the up vector is zero or along the view direction";
-    return std::nullopt;
-  }
-  if (!(view.fovy_degrees >= 1.0f && view.fovy_degrees <= 170.0f)) {
-    why = quoted(text) + ": the field of view must be in 1..170 degrees";
-    return std::nullopt;
-  }
-  return std::optional<ViewPlacement>{view};
-}
-
-std::optional<std::pair<int, int>> parse_shard(const std::string& text, std::string& why) {
-  const std::size_t slash = text.find('/');
-  auto whole = [](const std::string& s, long long& out) {
-    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
-    out = std::stoll(s);
-    return true;
-  };
-  long long index = 0, count = 0;
-  if (slash == std::string::npos || !whole(text.substr(0, slash), index) || !whole(text.substr(slash + 1), count)) {
-    why = quoted(text) + " is not I/N (e.g. 0/4: the first of four shards)";
-    return std::nullopt;
-  }
-  if (count < 1) {
-    why = quoted(text) + ": the number of shards must be at least 1";
-    return std::nullopt;
-  }
-  if (index >= count) {
-    why = quoted(text) + ": the shard index counts from 0 and must be less than " + std::to_string(count);
-    return std::nullopt;
-  }
-  return std::pair<int, int>(int(index), int(count));
-}
-
-CLI::Validator validator(std::function<std::string(const std::string&)> check, const std::string& name) {
-  return CLI::Validator([check](std::string& value) { return check(value); }, name, name);
-}
 
 // Whether some importer reads the extension, asked once per extension.
 bool readable_extension(const fs::path& file, std::map<std::string, bool>& cache) {
@@ -125,75 +67,57 @@ const char* shading_name(shade::Shading s) { return shade::to_string(s); }
 
 }  // namespace
 
-CLI::Validator camera_check() {
-  return validator(
-      [](const std::string& v) {
-        std::string why;
-        return parse_camera(v, UpAxis::PosY, why) ? std::string() : why;
-      },
-      "EYE,TARGET[,UP[,FOV]]|auto");
+std::optional<std::optional<ViewPlacement>> parse_camera_option(const std::string& text, std::optional<UpAxis> up,
+                                                                std::string& why) {
+  if (lower(text) == "auto") return std::optional<ViewPlacement>{};
+  const auto v = parse_number_list(text, 6, 10, why);
+  if (!v) return std::nullopt;
+  if (v->size() != 6 && v->size() != 9 && v->size() != 10) {
+    why = quoted(text) + " has " + std::to_string(v->size()) +
+          " numbers; give eye and target (6), with up (9), and the vertical field of view in degrees (10), or auto";
+    return std::nullopt;
+  }
+  ViewPlacement view;
+  view.eye = {(*v)[0], (*v)[1], (*v)[2]};
+  view.target = {(*v)[3], (*v)[4], (*v)[5]};
+  view.up = v->size() >= 9 ? glm::vec3((*v)[6], (*v)[7], (*v)[8]) : up_vector(up.value_or(UpAxis::PosY));
+  if (v->size() == 10) view.fovy_degrees = (*v)[9];
+  if (view.eye == view.target) {
+    why = quoted(text) + ": the eye and the target are the same point";
+    return std::nullopt;
+  }
+  if ((v->size() >= 9 || up) && glm::length(glm::cross(view.target - view.eye, view.up)) == 0.0f) {
+    why = quoted(text) + ": the up vector is zero or along the view direction";
+    return std::nullopt;
+  }
+  if (!(view.fovy_degrees >= 1.0f && view.fovy_degrees <= 170.0f)) {
+    why = quoted(text) + ": the field of view must be in 1..170 degrees";
+    return std::nullopt;
+  }
+  return std::optional<ViewPlacement>{view};
 }
 
-CLI::Validator light_check() {
-  return validator(
-      [](const std::string& v) {
-        const auto light = parse_light_spec(v);
-        return light ? std::string() : quoted(v) + ": " + light.message();
-      },
-      "SPEC");
-}
-
-CLI::Validator color_check(std::size_t min_count, std::size_t max_count) {
-  return validator(
-      [min_count, max_count](const std::string& v) {
-        std::string why;
-        return parse_number_list(v, min_count, max_count, why) ? std::string() : why;
-      },
-      max_count == 4 ? "R,G,B[,A]" : "R,G,B");
-}
-
-CLI::Validator up_axis_check() {
-  return validator(
-      [](const std::string& v) {
-        return parse_up_axis(v) ? std::string() : quoted(v) + " is not one of +X, -X, +Y, -Y, +Z, -Z";
-      },
-      "AXIS");
-}
-
-CLI::Validator shard_check() {
-  return validator(
-      [](const std::string& v) {
-        std::string why;
-        return parse_shard(v, why) ? std::string() : why;
-      },
-      "I/N");
-}
-
-CLI::Validator byte_size_check() {
-  return validator(
-      [](const std::string& v) {
-        std::string why;
-        return parse_byte_size(v, why) ? std::string() : why;
-      },
-      "SIZE");
-}
-
-CLI::Validator number_check(double lo, double hi) {
-  auto text = [](double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", v);
-    return std::string(buffer);
+std::optional<std::pair<int, int>> parse_shard_option(const std::string& text, std::string& why) {
+  const std::size_t slash = text.find('/');
+  auto whole = [](const std::string& s, long long& out) {
+    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+    out = std::stoll(s);
+    return true;
   };
-  const std::string range = text(lo) + ".." + text(hi);
-  return validator(
-      [lo, hi, range](const std::string& v) {
-        char* end = nullptr;
-        const double x = std::strtod(v.c_str(), &end);
-        if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x)) return quoted(v) + " is not a number";
-        if (x < lo || x > hi) return quoted(v) + " is outside " + range;
-        return std::string();
-      },
-      "NUMBER");
+  long long index = 0, count = 0;
+  if (slash == std::string::npos || !whole(text.substr(0, slash), index) || !whole(text.substr(slash + 1), count)) {
+    why = quoted(text) + " is not I/N (e.g. 0/4: the first of four shards)";
+    return std::nullopt;
+  }
+  if (count < 1) {
+    why = quoted(text) + ": the number of shards must be at least 1";
+    return std::nullopt;
+  }
+  if (index >= count) {
+    why = quoted(text) + ": the shard index counts from 0 and must be less than " + std::to_string(count);
+    return std::nullopt;
+  }
+  return std::pair<int, int>(int(index), int(count));
 }
 
 std::string expand_output_template(const std::string& pattern, const std::string& input, std::size_t index,
@@ -249,7 +173,7 @@ shade::Expected<RenderPlan> make_plan(const RenderArguments& a) {
   }
   if (!a.camera.empty()) {
     std::string why;
-    const auto camera = parse_camera(a.camera, s.up.value_or(UpAxis::PosY), why);
+    const auto camera = parse_camera_option(a.camera, s.up.value_or(UpAxis::PosY), why);
     if (!camera) return shade::Status::error("--camera: " + why);
     if (*camera) s.camera = **camera;
     else s.file_camera = false;
@@ -309,7 +233,7 @@ shade::Expected<RenderPlan> make_plan(const RenderArguments& a) {
 
   if (!a.shard.empty()) {
     std::string why;
-    const auto shard = parse_shard(a.shard, why);
+    const auto shard = parse_shard_option(a.shard, why);
     if (!shard) return shade::Status::error("--shard: " + why);
     plan.shard_index = shard->first;
     plan.shard_count = shard->second;

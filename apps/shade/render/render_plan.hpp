@@ -3,6 +3,7 @@
 // inputs (directories expanded, the --shard subset taken) and the PNG file(s) each input writes
 // (-o as a file, a folder or a {name} template). Every problem found here is a usage error
 // whose message names the option; problems with one input are found when it is rendered.
+// Free of CLI11 (its header is slow to compile): the option checks live in render_command.cpp.
 #pragma once
 
 #include "io/import.hpp"
@@ -10,12 +11,11 @@
 
 #include <shade/shade.hpp>
 
-#include <CLI/CLI.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shade_cli {
@@ -44,15 +44,15 @@ struct RenderArguments {
   double timeout = 0.0;
 };
 
-// Option checks for CLI11 (their messages follow "--option: ").
-CLI::Validator camera_check();
-CLI::Validator light_check();
-CLI::Validator color_check(std::size_t min_count, std::size_t max_count);
-CLI::Validator up_axis_check();
-CLI::Validator shard_check();
-CLI::Validator byte_size_check();
-// A decimal number in [lo, hi] ("'200' is outside 0..180").
-CLI::Validator number_check(double lo, double hi);
+// --camera: "auto" (an empty placement: auto-frame even when a file has a camera), or
+// eye,target[,up[,fov]] as 6, 9 or 10 numbers. Without an up vector in the text, `up` (the --up
+// axis, when known) stands in; `up` absent skips the check that the up vector is not along the
+// view. Nothing, with the reason in `why`, for anything else.
+std::optional<std::optional<shade::io::ViewPlacement>> parse_camera_option(const std::string& text,
+                                                                           std::optional<shade::io::UpAxis> up,
+                                                                           std::string& why);
+// --shard: "I/N" with 0 <= I < N, as (I, N).
+std::optional<std::pair<int, int>> parse_shard_option(const std::string& text, std::string& why);
 
 enum class Verbosity { Quiet, Normal, Verbose };
 
