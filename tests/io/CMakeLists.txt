@@ -1,0 +1,84 @@
+# Tests of issue 5, label io: shade_io_tests (GoogleTest: import, mesh building, material and
+# light mapping, framing, scene files, pre-checks, memory limits and worker processes, golden
+# images of real files, and `shade render`'s command line and bad inputs), and
+# shade_model_walk, which renders every file of the Debian test-model packages through
+# `shade render`, one ctest per folder.
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The CLI tests and the walk run the `shade` binary; it has the render command when it links
+# shade_io (apps/shade/CMakeLists.txt), which is absent with SHADE_BUILD_APPS=OFF.
+set(cli_renders FALSE)
+if(TARGET shade_cli)
+  get_target_property(cli_libraries shade_cli LINK_LIBRARIES)
+  if("shade_io" IN_LIST cli_libraries)
+    set(cli_renders TRUE)
+  endif()
+endif()
+
+file(GLOB SHADE_IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(APPEND SHADE_IO_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io_test_support.cpp)
+if(NOT SHADE_IO_TEST_SOURCES)
+  return()
+endif()
+add_executable(shade_io_tests ${SHADE_IO_TEST_SOURCES})
+target_link_libraries(shade_io_tests PRIVATE shade_io shade_test_support assimp::assimp nlohmann_json::nlohmann_json
+                                             GTest::gtest_main shade_warnings)
+target_include_directories(shade_io_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+# Every test source includes GoogleTest and the public API: compiled once (CI builds twice).
+target_precompile_headers(shade_io_tests PRIVATE <gtest/gtest.h> <shade/shade.hpp>)
+target_compile_definitions(shade_io_tests PRIVATE
+  SHADE_IO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SHADE_IO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SHADE_IO_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+if(cli_renders)
+  target_compile_definitions(shade_io_tests PRIVATE SHADE_IO_CLI="$<TARGET_FILE:shade_cli>")
+  add_dependencies(shade_io_tests shade_cli)
+endif()
+# The CLI tests run `shade render` many times each: one ctest per test, so that ctest -j can
+# spread them. The other tests run in one process (io.library): starting a test process costs
+# more than most of these tests (a third of a second under the sanitizers, 150 of them).
+gtest_discover_tests(shade_io_tests TEST_FILTER "CliRender*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS io TIMEOUT 300)
+add_test(NAME io.library COMMAND shade_io_tests --gtest_filter=-CliRender*)
+set_tests_properties(io.library PROPERTIES LABELS io TIMEOUT 300)
+
+if(cli_renders)
+  add_executable(shade_model_walk ${CMAKE_CURRENT_SOURCE_DIR}/model_walk.cpp)
+  target_link_libraries(shade_model_walk PRIVATE shade_test_support shade_warnings)
+  add_dependencies(shade_model_walk shade_cli)
+  set(walk_roots /usr/share/assimp/models /usr/share/glmark2/models)
+  foreach(root ${walk_roots})
+    get_filename_component(package ${root} DIRECTORY)
+    get_filename_component(package ${package} NAME)
+    if(NOT IS_DIRECTORY ${root})
+      # Not a silent skip: the walk is part of the proof (scripts/install-deps.sh installs both).
+      add_test(NAME io.walk.${package}.missing
+               COMMAND sh -c "echo '${root} is missing: install assimp-testmodels and glmark2-data' >&2; exit 1")
+      set_tests_properties(io.walk.${package}.missing PROPERTIES LABELS io)
+      continue()
+    endif()
+    # One test per folder under the root (its loose files form one more), so that ctest -j can
+    # spread them; each file is one `shade render` run.
+    file(GLOB entries LIST_DIRECTORIES true RELATIVE ${root} ${root}/*)
+    set(loose FALSE)
+    foreach(entry ${entries})
+      if(IS_DIRECTORY ${root}/${entry})
+        string(MAKE_C_IDENTIFIER "${entry}" id)
+        add_test(NAME io.walk.${package}.${id}
+                 COMMAND shade_model_walk $<TARGET_FILE:shade_cli> ${root}/${entry}
+                         ${CMAKE_CURRENT_BINARY_DIR}/walk/${package}/${id})
+        set_tests_properties(io.walk.${package}.${id} PROPERTIES LABELS io TIMEOUT 900)
+      else()
+        set(loose TRUE)
+      endif()
+    endforeach()
+    if(loose)
+      add_test(NAME io.walk.${package}
+               COMMAND shade_model_walk --top-level-only $<TARGET_FILE:shade_cli> ${root}
+                       ${CMAKE_CURRENT_BINARY_DIR}/walk/${package}/top)
+      set_tests_properties(io.walk.${package} PROPERTIES LABELS io TIMEOUT 900)
+    endif()
+  endforeach()
+endif()
