@@ -442,6 +442,25 @@ TEST_F(CliRender, ExistingFilesAndFolders) {
   fs::remove_all(folder);
   EXPECT_EQ(shade_render({kData + "/cube.obj", "-o", (dir / "out").string(), "--size", "24x16", "-q"}).code, 0);
   EXPECT_EQ(png_size(test::read_file(folder)), std::make_pair(24, 16));
+  // A file that a folder or template output names (the tool chose the name, not the user) is
+  // replaced only with --overwrite; without it: one line, exit 1, the file as it was, and the
+  // batch's other inputs still rendered.
+  write_file(folder, "the user's own cube.png");
+  const Result kept = shade_render({kData + "/cube.obj", kData + "/materials.obj", "-o", (dir / "out").string() + "/",
+                                    "--size", "24x16", "-q"});
+  EXPECT_EQ(kept.code, 1);
+  EXPECT_EQ(kept.err, "shade render: " + kData + "/cube.obj: " + folder.string() +
+                          " exists; shade render replaces it only with --overwrite (or -o naming that file)\n");
+  EXPECT_EQ(test::read_file(folder), "the user's own cube.png");
+  EXPECT_EQ(png_size(test::read_file(out / "materials.png")), std::make_pair(24, 16));
+  const Result template_kept =
+      shade_render({kData + "/cube.obj", "-o", (dir / "out" / "{name}.png").string(), "--size", "24x16", "-q"});
+  EXPECT_EQ(template_kept.code, 1);
+  EXPECT_EQ(test::read_file(folder), "the user's own cube.png");
+  const Result replaced = shade_render(
+      {kData + "/cube.obj", "-o", (dir / "out" / "{name}.png").string(), "--size", "24x16", "-q", "--overwrite"});
+  EXPECT_EQ(replaced.code, 0) << replaced.err;
+  EXPECT_EQ(png_size(test::read_file(folder)), std::make_pair(24, 16));
 }
 
 TEST_F(CliRender, QuietSuccessSaysNothing) {

@@ -393,6 +393,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->type_name("R,G,B[,A]")
       ->check(color_check(3, 4));
   render->add_flag("--no-file-lights", args->no_file_lights, "Ignore the lights in model files");
+  render->add_flag("--overwrite", args->overwrite,
+                   "Replace existing files that a folder or template output (the default {name}.png) names");
   render->add_option("--light-intensity", args->light_intensity, "Scale the colours of the files' lights (default 1)")
       ->type_name("K")
       ->check(number_check(0.0, 1e6));

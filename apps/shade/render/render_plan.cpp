@@ -325,6 +325,19 @@ shade::Expected<RenderPlan> make_plan(const RenderArguments& a) {
     }
     if (!st) return st;
     item.create_folders = is_template || is_folder;
+    // A name the tool made up must not replace what the user has there without being asked.
+    if ((is_template || is_folder) && !a.overwrite) {
+      for (const OutputTarget& target : item.outputs) {
+        // (A folder in the way is the writer's error: "it is a directory".)
+        std::error_code exists_error;
+        const fs::file_status status = fs::symlink_status(target.path, exists_error);
+        if (fs::exists(status) && !fs::is_directory(status)) {
+          item.error = target.path + " exists; shade render replaces it only with --overwrite (or -o naming that file)";
+          item.outputs.clear();
+          break;
+        }
+      }
+    }
   }
 
   for (RenderItem& item : all)

@@ -42,6 +42,9 @@ struct RenderArguments {
   std::string shard;
   std::string max_memory;
   double timeout = 0.0;
+  // Outputs named by a folder or a template (the default {name}.png among them) never replace
+  // an existing file unless this is set; a file named by -o itself is always replaced.
+  bool overwrite = false;
 };
 
 // --camera: "auto" (an empty placement: auto-frame even when a file has a camera), or
