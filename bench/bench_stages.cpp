@@ -89,17 +89,25 @@ void BM_VertexLighting(benchmark::State& state) {
 }
 BENCHMARK(BM_VertexLighting)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 
+// The draw state of unlit Gouraud triangles (front colour only) over a size x size viewport,
+// attribute offsets prepared as the renderer prepares them.
+detail::DrawState gouraud_state(int size) {
+  detail::DrawState st;
+  st.shading = Shading::Gouraud;
+  st.layout.count = 4;
+  st.layout.front_color = 0;
+  st.raster_rect = {0, 0, size, size};
+  st.vw = st.vh = float(size);
+  detail::prepare_attributes(st);
+  return st;
+}
+
 // Triangle setup alone (small triangles of a dense sphere).
 void BM_Setup(benchmark::State& state) {
   const Mesh mesh = make_sphere(1, 708, 355);
   const glm::mat4 clip_from_world = Camera::look_at({0, 0, 2.9f}, {0, 0, 0}, {0, 1, 0}, 45, 1, 0.1f, 20).clip_from_eye *
                                     Camera::look_at({0, 0, 2.9f}, {0, 0, 0}, {0, 1, 0}, 45, 1, 0.1f, 20).eye_from_world;
-  detail::DrawState st;
-  st.shading = Shading::Gouraud;
-  st.layout.count = 4;
-  st.layout.front_color = 0;
-  st.raster_rect = {0, 0, 1024, 1024};
-  st.vw = st.vh = 1024;
+  detail::DrawState st = gouraud_state(1024);
   st.cull_back = true;
   std::vector<float> verts(mesh.positions.size() * 8, 0.5f);
   std::vector<detail::WindowVertex> windows(mesh.positions.size());
@@ -129,13 +137,7 @@ BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond);
 // buffer every pass: Mtri/s and Mpix/s of covered pixels.
 void BM_RasterTriangle(benchmark::State& state) {
   const float size = float(state.range(0));
-  detail::DrawState st;
-  st.shading = Shading::Gouraud;
-  st.layout.count = 4;
-  st.layout.front_color = 0;
-  st.raster_rect = {0, 0, 64, 64};
-  st.vw = st.vh = 64;
-  detail::prepare_attributes(st);
+  detail::DrawState st = gouraud_state(64);
   st.raster = {detail::kRasterGouraud, 1, 1, std::int32_t(CompareFunc::Less), 0xffffffffu, 0.0f, 1.0f};
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
