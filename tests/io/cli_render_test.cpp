@@ -58,10 +58,17 @@ Result shade_render(const std::vector<std::string>& args, bool unprivileged = fa
     ::dup2(err_pipe[1], STDERR_FILENO);
     ::close(out_pipe[0]);
     ::close(err_pipe[0]);
-    if (unprivileged && ::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) std::_Exit(126);
     std::vector<char*> argv;
     for (std::string& a : argv_strings) argv.push_back(a.data());
     argv.push_back(nullptr);
+    if (unprivileged && ::geteuid() == 0) {
+      // The binary is opened while still root: the checkout may sit in a folder that the user
+      // nobody cannot enter (mktemp -d makes 0700 folders), and fexecve does not walk the path.
+      const int exe = ::open(argv[0], O_RDONLY | O_CLOEXEC);
+      if (exe < 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) std::_Exit(126);
+      ::fexecve(exe, argv.data(), environ);
+      std::_Exit(127);
+    }
     ::execv(argv[0], argv.data());
     std::_Exit(127);
   }
@@ -143,12 +150,22 @@ TEST_F(CliRender, MissingFile) {
 }
 
 TEST_F(CliRender, UnreadableFile) {
-  const fs::path input = dir / "locked.obj";
+  // Root reads any file, so the program runs as the user nobody. Its files go in a folder of
+  // /tmp that nobody may enter: the build folder's parents may not let it in.
+  char name[] = "/tmp/shade-unreadable-XXXXXX";
+  ASSERT_NE(::mkdtemp(name), nullptr);
+  const fs::path here = name;
+  ASSERT_EQ(::chmod(here.c_str(), 0755), 0);
+  const fs::path input = here / "locked.obj";
+  const fs::path output = here / "out";
   write_file(input, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  fs::create_directories(output);
   ASSERT_EQ(::chmod(input.c_str(), 0), 0);
-  ASSERT_EQ(::chmod(out.c_str(), 0777), 0);  // writable for the unprivileged user
-  expect_clean_failure(shade_render({input.string(), "-o", png}, true),
-                       "shade render: " + input.string() + ": cannot be read: Permission denied", out);
+  ASSERT_EQ(::chmod(output.c_str(), 0777), 0);  // writable for the unprivileged user
+  expect_clean_failure(shade_render({input.string(), "-o", (output / "x.png").string()}, true),
+                       "shade render: " + input.string() + ": cannot be read: Permission denied", output);
+  std::error_code ec;
+  fs::remove_all(here, ec);
 }
 
 TEST_F(CliRender, EmptyFile) {
