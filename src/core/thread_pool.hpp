@@ -1,6 +1,10 @@
 // A persistent pool of worker threads running parallel loops. The calling thread takes part;
 // with one thread everything runs in the caller. Tasks are taken from an atomic counter, so
 // which thread runs a task never changes what the task writes.
+// A frame is a few parallel loops back to back with short serial parts between them: a worker
+// that finished spins for a while (kSpin) before it sleeps, and so does the caller waiting for
+// the workers, because waking a sleeping thread costs tens of microseconds (more under a
+// hypervisor), a large part of a frame of a few milliseconds.
 #pragma once
 
 #include <atomic>
@@ -35,9 +39,9 @@ private:
   const std::function<void(int, int)>* task_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0};
-  int busy_ = 0;
-  std::uint64_t generation_ = 0;
-  bool stop_ = false;
+  std::atomic<int> busy_{0};
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace shade::detail
