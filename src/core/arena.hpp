@@ -2,6 +2,8 @@
 // kept across frames (reset() rewinds, never frees), so a steady frame allocates nothing.
 #pragma once
 
+#include "core/large_alloc.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -48,7 +50,7 @@ public:
 
 private:
   struct Block {
-    std::unique_ptr<std::byte[]> data;
+    std::unique_ptr<std::byte[], LargeDeleter> data;
     std::size_t size = 0;
   };
   std::size_t aligned_offset(std::size_t align) const {
@@ -61,7 +63,7 @@ private:
     while (current_ < blocks_.size() && blocks_[current_].size < at_least) ++current_;
     if (current_ >= blocks_.size()) {
       std::size_t size = at_least > block_bytes_ ? at_least : block_bytes_;
-      blocks_.push_back(Block{std::unique_ptr<std::byte[]>(new std::byte[size]), size});
+      blocks_.push_back(Block{std::unique_ptr<std::byte[], LargeDeleter>(static_cast<std::byte*>(allocate_large(size))), size});
       current_ = blocks_.size() - 1;
     }
     used_ = 0;

@@ -2,6 +2,8 @@
 // read-back and PNG output (stb_image_write).
 #include "framebuffer/framebuffer_view.hpp"
 
+#include "core/large_alloc.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -14,8 +16,9 @@ namespace shade {
 
 struct Framebuffer::Impl {
   int width = 0, height = 0;
-  std::vector<std::uint8_t> owned_color;
-  std::vector<float> depth;
+  // On huge pages where offered: a tile's rows are a page apart in 4 KiB pages.
+  std::vector<std::uint8_t, detail::LargeAllocator<std::uint8_t>> owned_color;
+  std::vector<float, detail::LargeAllocator<float>> depth;
   detail::FramebufferView view;
 };
 
