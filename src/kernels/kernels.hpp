@@ -4,6 +4,7 @@
 // hold each kernel table to it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace shade::detail {
@@ -48,6 +49,18 @@ struct KernelOutput {
 using LightPointsFn = void (*)(const KernelLighting&, const KernelSurface&, int count, const KernelOutput&);
 
 struct TriangleSetup;  // setup/setup.hpp; kernels read its data members only
+struct DrawState;
+class FrameArena;
+
+// Sets up `count` triangles of one draw that are unclipped and were binned by their bounds,
+// from their vertex indices (triangle i's three at indices + i * index_stride) and the draw's
+// window vertices and vertex records (DrawState::windows, vertices), as setup_triangle() does
+// each, bit for bit, into out[i] (allocated in `arena`). Returns how many, from the first,
+// it set up: it stops before a group holding a triangle that setup_triangle() would reject, or
+// at 0 when the draw state lacks what it reads (see setup_kernel.cpp).
+using SetupTrianglesFn = int (*)(const DrawState& st, const std::uint32_t* indices, std::size_t index_stride,
+                                 int count, FrameArena& arena, const TriangleSetup** out);
+constexpr int kSetupBatch = 8;  // triangles a tile hands to setup_triangles at once
 
 // What the triangle kernel does with a covered pixel that passes the depth test.
 enum KernelRasterMode : std::int32_t {
@@ -90,6 +103,7 @@ struct Kernels {
   int lanes;
   LightPointsFn light_points;
   RasterTriangleFn raster_triangle;
+  SetupTrianglesFn setup_triangles;
 };
 
 // The table for this CPU: AVX-512, AVX2 or the baseline build, or the one SHADE_ISA names

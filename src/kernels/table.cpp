@@ -8,6 +8,7 @@ namespace shade::detail {
 namespace SHADE_ISA {
 void light_points(const KernelLighting&, const KernelSurface&, int, const KernelOutput&);
 void raster_triangle(const TriangleSetup&, const KernelRasterState&, const KernelTile&, const KernelTarget&, std::int32_t);
+int setup_triangles(const DrawState&, const std::uint32_t*, std::size_t, int, FrameArena&, const TriangleSetup**);
 #if defined(__AVX512F__)
 constexpr int kTableLanes = 16;
 #elif defined(__AVX__)
@@ -19,5 +20,5 @@ constexpr int kTableLanes = 4;
 
 extern const Kernels SHADE_CAT(kernels_, SHADE_ISA);
 const Kernels SHADE_CAT(kernels_, SHADE_ISA) = {SHADE_ISA_NAME, SHADE_ISA::kTableLanes, &SHADE_ISA::light_points,
-                                                 &SHADE_ISA::raster_triangle};
+                                                 &SHADE_ISA::raster_triangle, &SHADE_ISA::setup_triangles};
 }  // namespace shade::detail

@@ -160,6 +160,7 @@ struct Renderer::Impl {
   // A clear of the tiled back end waits for the flush and is done tile by tile, by the worker
   // that then draws the tile: in parallel, and while the tile's memory is in that core's cache.
   bool clear_pending = false;
+  std::vector<int> tile_order;
   ClearValues clear_queued;
   Rect clear_area;
 
@@ -179,7 +180,13 @@ struct Renderer::Impl {
       for (const SetupHeader* t : in_order) raster_primitive_reference(*t, fb);
       in_order.clear();
     } else if (!bins.empty() || clear_pending) {
-      pool.parallel_for(bins.tile_count(), [&](int tile, int worker) {
+      // The busiest tiles first (longest first keeps the workers' loads even at the end).
+      tile_order.resize(std::size_t(bins.tile_count()));
+      for (int i = 0; i < bins.tile_count(); ++i) tile_order[std::size_t(i)] = i;
+      std::stable_sort(tile_order.begin(), tile_order.end(),
+                       [&](int a, int b) { return bins.bin(a).size() > bins.bin(b).size(); });
+      pool.parallel_for(bins.tile_count(), [&](int order, int worker) {
+        const int tile = tile_order[std::size_t(order)];
         const Rect r = bins.tile_rect(tile);
         if (clear_pending) {
           const int x0 = std::max(r.x, clear_area.x), y0 = std::max(r.y, clear_area.y);
@@ -308,7 +315,8 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   const int stride = 4 + st.layout.count;
   float* verts = arena.allocate_array<float>(n * std::size_t(stride));
   std::uint32_t* codes = arena.allocate_array<std::uint32_t>(n);
-  WindowVertex* windows = arena.allocate_array<WindowVertex>(n);
+  const int rstride = record_stride_for(st.layout.count);
+  float* records = static_cast<float*>(arena.allocate(n * std::size_t(rstride) * sizeof(float), 64));
   const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, fb.width(), fb.height());
   const NormalTransform nt = make_normal_transform(c.eye_from_object);
   const int chunks = int((n + kVertexChunk - 1) / kVertexChunk);
@@ -321,7 +329,13 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       const float* v = out + k * std::size_t(stride);
       const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
       codes[first + k] = ok ? outcode(planes, v) : 0x80000000u;
-      if (codes[first + k] == 0) windows[first + k] = window_vertex(st, v);
+      if (codes[first + k] == 0) {
+        // A vertex outside the clip volume has no setup record: its triangles are clipped.
+        float* rec = records + (first + k) * std::size_t(rstride);
+        const WindowVertex w = window_vertex(st, v);
+        std::memcpy(rec, &w, sizeof w);
+        std::memcpy(rec + 4, v + 4, sizeof(float) * std::size_t(st.layout.count));
+      }
     }
   });
 
@@ -330,6 +344,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   float* poly = clip_scratch.data();
   auto index = [&](std::size_t i) { return c.indices.empty() ? std::uint32_t(i) : c.indices[i]; };
   auto vertex = [&](std::uint32_t i) { return verts + std::size_t(i) * std::size_t(stride); };
+  auto window = [&](std::uint32_t i) { return record_window(records + std::size_t(i) * std::size_t(rstride)); };
   constexpr std::uint32_t kNonFinite = 0x80000000u;
   if (c.primitive == Primitive::Points) {
     for (std::size_t p = 0; p < count; ++p) {
@@ -368,9 +383,8 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   const bool tiled = backend != Backend::Reference;
   std::uint32_t draw_slot = 0;
   if (tiled) {
-    st.vertices = verts;
-    st.vertex_stride = stride;
-    st.windows = windows;
+    st.records = records;
+    st.record_stride = rstride;
     draw_slot = bins.add_draw(&st);
   }
   // Triangles [first, last) into `out` (tiled) or the reference order, with their own arena,
@@ -394,7 +408,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
         for (std::size_t j = 0; j < 3; ++j) {
           const std::uint32_t ahead = index(3 * (t + kAhead) + j);
           __builtin_prefetch(codes + ahead);
-          __builtin_prefetch(windows + ahead);
+          __builtin_prefetch(records + std::size_t(ahead) * std::size_t(rstride));
         }
       }
       const std::size_t p = 3 * t;
@@ -411,7 +425,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       if ((o0 | o1 | o2) == 0) {
         if (out) {
           TriangleBounds b;
-          if (!triangle_bounds(st, windows[i0], windows[i1], windows[i2], b, counts.triangles_culled)) continue;
+          if (!triangle_bounds(st, window(i0), window(i1), window(i2), b, counts.triangles_culled)) continue;
           const int tiles = ((b.x1 - 1) / kTileSize - b.x0 / kTileSize + 1) * ((b.y1 - 1) / kTileSize - b.y0 / kTileSize + 1);
           if (tiles <= kDeferredSetupTiles) {
             ++counts.triangles_drawn;
@@ -419,7 +433,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
             continue;
           }
         }
-        if (const TriangleSetup* tri = setup_triangle(a, st, windows[i0], windows[i1], windows[i2], v0, v1, v2, v2,
+        if (const TriangleSetup* tri = setup_triangle(a, st, window(i0), window(i1), window(i2), v0, v1, v2, v2,
                                                       counts.triangles_culled))
           emit_setup(tri);
         continue;

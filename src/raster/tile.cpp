@@ -189,8 +189,10 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const Dr
   bool pending = false;
   bool winners_clean = false;
   // The vertices of entries a few ahead are fetched while this one is drawn: a tile's
-  // triangles come from all over their draws' vertex arrays.
-  constexpr std::size_t kAhead = 6;
+  // triangles come from all over their draws' vertex arrays. Entries are set up a batch at a
+  // time (kSetupBatch, through the SIMD setup kernel), so fetch past the next batch.
+  constexpr std::size_t kAhead = 6 + kSetupBatch;
+  std::size_t batch_end = 0;  // s.setups[i] holds entry i's setup for i < batch_end
   auto prefetch = [&](const BinEntry& e) {
     if (e.prebuilt()) {
       __builtin_prefetch(&e.setup());
@@ -198,10 +200,9 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const Dr
     }
     const DrawState& st = *draws[e.draw];
     for (int j = 0; j < 3; ++j) {
-      const float* rec = st.vertices + std::size_t(e.v[j]) * std::size_t(st.vertex_stride);
-      __builtin_prefetch(st.windows + e.v[j]);
+      const float* rec = record_of(st, e.v[j]);
       __builtin_prefetch(rec);
-      __builtin_prefetch(rec + st.vertex_stride - 1);  // a record may span two cache lines
+      if (st.record_stride > 16) __builtin_prefetch(rec + st.record_stride - 1);  // more than a cache line
     }
   };
   for (std::size_t i = 0; i < std::min(kAhead, bin.size()); ++i) prefetch(bin[i]);
@@ -211,13 +212,27 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const Dr
     const SetupHeader* p;
     if (e.prebuilt()) {
       p = &e.setup();
+    } else if (i < batch_end) {
+      p = s.setups[i];
     } else {
       const DrawState& st = *draws[e.draw];
-      const float* rec[3];
-      for (int j = 0; j < 3; ++j) rec[j] = st.vertices + std::size_t(e.v[j]) * std::size_t(st.vertex_stride);
-      p = setup_triangle(s.arena, st, st.windows[e.v[0]], st.windows[e.v[1]], st.windows[e.v[2]], rec[0], rec[1],
-                         rec[2], rec[2], culled);
-      if (!p) continue;
+      // This entry and the next ones of the same draw, set up together.
+      std::uint32_t indices[3 * kSetupBatch];
+      std::size_t m = 0;
+      while (m < std::size_t(kSetupBatch) && i + m < bin.size() && bin[i + m].draw == e.draw) {
+        for (int j = 0; j < 3; ++j) indices[3 * m + std::size_t(j)] = bin[i + m].v[j];
+        ++m;
+      }
+      batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), s.arena, s.setups.data() + i));
+      if (i < batch_end) {
+        p = s.setups[i];
+      } else {
+        const float* rec[3];
+        for (int j = 0; j < 3; ++j) rec[j] = record_of(st, e.v[j]);
+        p = setup_triangle(s.arena, st, record_window(rec[0]), record_window(rec[1]), record_window(rec[2]), rec[0],
+                           rec[1], rec[2], rec[2], culled);
+        if (!p) continue;
+      }
     }
     const DrawState& st = *p->state;
     if (p->kind == SetupKind::Triangle && st.use_kernel) {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 namespace shade::detail {
 
@@ -49,11 +50,9 @@ struct DrawState {
   // false: the scalar path, e.g. Phong under a partial colour mask), the flat lighting and
   // the packed materials that deferred Phong shading reads.
   bool use_kernel = true;
-  // The draw's vertices, for triangles binned unset-up and set up in their tile: records of
-  // `vertex_stride` floats and their window positions.
-  const float* vertices = nullptr;
-  int vertex_stride = 0;
-  const WindowVertex* windows = nullptr;
+  // The draw's vertices as binning and in-tile setup read them (see setup records below).
+  const float* records = nullptr;
+  int record_stride = 0;
   // attribute_offsets() of each face (0 front, 1 back), worked out once per draw by
   // prepare_attributes() (until then, setup works them out per triangle).
   bool attributes_ready = false;
@@ -64,6 +63,24 @@ struct DrawState {
   float front_packed[kMaterialFloats] = {};
   float back_packed[kMaterialFloats] = {};
 };
+
+// Setup records: what binning and the setup of a triangle in its tile read of a vertex, in one
+// place: its window position (a WindowVertex, 16 bytes), then its varyings as in the vertex
+// stage's records (the attribute at varying offset o is rec[4 + o], as in those). Records are
+// `record_stride` floats, a multiple of 8, in 32-byte aligned arrays, so that a small record
+// is one cache line or half of one: a tile's triangles index all over the vertex arrays, and
+// reading a vertex there costs a cache miss or two.
+constexpr int kRecordAlign = 8;  // floats
+inline int record_stride_for(int varyings) { return (4 + varyings + kRecordAlign - 1) / kRecordAlign * kRecordAlign; }
+inline const float* record_of(const DrawState& st, std::uint32_t i) {
+  return st.records + std::size_t(i) * std::size_t(st.record_stride);
+}
+inline WindowVertex record_window(const float* rec) {
+  WindowVertex w;
+  std::memcpy(&w, rec, sizeof w);
+  return w;
+}
+static_assert(sizeof(WindowVertex) == 4 * sizeof(float));
 
 // A plane over pixel coordinates relative to the triangle's origin (x0, y0):
 // value(x, y) = c + dx * (x - x0) + dy * (y - y0), at pixel centres.

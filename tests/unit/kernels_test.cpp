@@ -1,6 +1,7 @@
 // The SIMD kernels against their scalar references, for every instruction set this CPU runs:
-// light_points against lighting/light_surface (colour within 1e-4, far below 1/255), and
-// raster_triangle against the scalar tiled rasterizer (coverage, depth and colour identical).
+// light_points against lighting/light_surface (colour within 1e-4, far below 1/255),
+// raster_triangle against the scalar tiled rasterizer (coverage, depth and colour identical),
+// and setup_triangles against setup_triangle (every field of every setup identical).
 #include "core/arena.hpp"
 #include "framebuffer/framebuffer_view.hpp"
 #include "kernels/kernels.hpp"
@@ -13,6 +14,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <tuple>
 #include <utility>
 #include <random>
 #include <vector>
@@ -182,6 +185,128 @@ TEST(Kernels, RasterTriangleMatchesTheScalarTiledPath) {
       EXPECT_NE(std::count(depth_a.begin(), depth_a.end(), 1.0f), std::ptrdiff_t(depth_a.size()));
     }
   }
+}
+
+// Setup: random triangles of one draw, from setup records, through setup_triangles (each ISA)
+// in batches and through setup_triangle one by one; every field must be the same to the bit.
+// Shading models (flat takes the provoking colour, Gouraud a colour, Phong-like layouts more
+// attributes, two-sided a back colour), both front-face windings, culling (which makes the
+// kernel stop before a group holding a culled triangle), and a 16384-pixel viewport with
+// vertices out in the guard band (the largest fixed-point values the kernel's double
+// arithmetic must hold exactly).
+void expect_same_setup(const TriangleSetup& a, const TriangleSetup& b, const std::string& what) {
+  EXPECT_EQ(a.state, b.state) << what;
+  EXPECT_EQ(a.kind, b.kind) << what;
+  EXPECT_EQ(std::tie(a.x0, a.y0, a.x1, a.y1), std::tie(b.x0, b.y0, b.x1, b.y1)) << what;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(a.c[k], b.c[k]) << what << " edge " << k;
+    EXPECT_EQ(a.a[k], b.a[k]) << what << " edge " << k;
+    EXPECT_EQ(a.b[k], b.b[k]) << what << " edge " << k;
+    EXPECT_EQ(a.X[k], b.X[k]) << what << " vertex " << k;
+    EXPECT_EQ(a.Y[k], b.Y[k]) << what << " vertex " << k;
+    EXPECT_EQ(a.owns_edge[k], b.owns_edge[k]) << what << " edge " << k;
+  }
+  EXPECT_EQ(a.back_face, b.back_face) << what;
+  const Plane* pa[4] = {&a.z, &a.inv_w, &a.bw1, &a.bw2};
+  const Plane* pb[4] = {&b.z, &b.inv_w, &b.bw1, &b.bw2};
+  for (int p = 0; p < 4; ++p) EXPECT_EQ(0, std::memcmp(pa[p], pb[p], sizeof(Plane))) << what << " plane " << p;
+  EXPECT_EQ(0, std::memcmp(&a.flat_color, &b.flat_color, sizeof a.flat_color)) << what;
+  ASSERT_EQ(a.attribute_count, b.attribute_count) << what;
+  if (a.attribute_count) {
+    EXPECT_EQ(0, std::memcmp(a.attributes, b.attributes, sizeof(float) * 3 * std::size_t(a.attribute_count))) << what;
+  }
+}
+
+TEST(Kernels, SetupTrianglesMatchesSetupTriangle) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
+  int compared = 0, stopped = 0;
+  for (const Kernels* k : available()) {
+    const int group = k->lanes / 2;  // triangles the kernel sets up together
+    for (int variant = 0; variant < 10; ++variant) {
+      DrawState st;
+      const bool big = variant >= 8;
+      const int size = big ? 16384 : 300;
+      st.shading = variant % 4 == 0 ? Shading::Flat : Shading::Gouraud;
+      st.front_is_ccw = variant % 3 != 1;
+      st.cull_back = variant == 5 || variant == 9;
+      st.cull_front = variant == 6;
+      st.raster_rect = {0, 0, size, size};
+      st.vw = st.vh = float(size);
+      if (variant == 3) {  // Phong: eye, normal, colour
+        st.pixel_lighting = true;
+        st.shading = Shading::Phong;
+        st.layout = VaryingLayout{};
+        st.layout.count = 10;
+        st.layout.eye = 0;
+        st.layout.normal = 3;
+        st.layout.color = 6;
+      } else {
+        st.layout.count = variant == 2 || variant == 4 ? 8 : 4;  // 2, 4: two-sided
+        st.layout.front_color = 0;
+        st.layout.back_color = st.layout.count == 8 ? 4 : -1;
+      }
+      prepare_attributes(st);
+      // Vertices: clip positions (some far out in the guard band when `big`), window
+      // positions and records as the renderer makes them.
+      const int n = 64;
+      const int stride = record_stride_for(st.layout.count);
+      std::vector<float> records(std::size_t(n * stride) + 16);
+      float* base = records.data();
+      while (reinterpret_cast<std::uintptr_t>(base) % 32) ++base;
+      for (int i = 0; i < n; ++i) {
+        float clip[4];
+        clip[3] = 0.5f + c01(rng);
+        const float reach = big ? 1.45f : 1.2f;
+        clip[0] = reach * u(rng) * clip[3];
+        clip[1] = reach * u(rng) * clip[3];
+        clip[2] = u(rng) * clip[3];
+        const WindowVertex w = window_vertex(st, clip);
+        float* rec = base + i * stride;
+        std::memcpy(rec, &w, sizeof w);
+        for (int c = 0; c < st.layout.count; ++c) rec[4 + c] = c01(rng);
+      }
+      st.records = base;
+      st.record_stride = stride;
+      FrameArena arena;
+      std::uniform_int_distribution<std::uint32_t> pick(0, n - 1);
+      for (int batch = 0; batch < 60; ++batch) {
+        const int m = 1 + batch % kSetupBatch;
+        std::vector<std::uint32_t> idx(std::size_t(3 * m));
+        for (auto& i : idx) i = pick(rng);
+        if (batch % 5 == 0) idx[1] = idx[0];  // a degenerate triangle (zero area: rejected)
+        const TriangleSetup* out[kSetupBatch] = {};
+        const int done = k->setup_triangles(st, idx.data(), 3, m, arena, out);
+        ASSERT_GE(done, 0);
+        ASSERT_LE(done, m);
+        std::uint64_t culled = 0;
+        std::vector<const TriangleSetup*> want(static_cast<std::size_t>(m));
+        for (int j = 0; j < m; ++j) {
+          const float* r[3] = {record_of(st, idx[std::size_t(3 * j)]), record_of(st, idx[std::size_t(3 * j + 1)]),
+                               record_of(st, idx[std::size_t(3 * j + 2)])};
+          want[std::size_t(j)] = setup_triangle(arena, st, record_window(r[0]), record_window(r[1]),
+                                                record_window(r[2]), r[0], r[1], r[2], r[2], culled);
+        }
+        for (int j = 0; j < done; ++j) {
+          ASSERT_NE(want[std::size_t(j)], nullptr) << k->isa << " set up a triangle setup_triangle rejects";
+          ASSERT_NE(out[j], nullptr);
+          expect_same_setup(*want[std::size_t(j)], *out[j],
+                            std::string(k->isa) + " variant " + std::to_string(variant) + " triangle " + std::to_string(j));
+          ++compared;
+        }
+        if (done < m) {
+          // It stopped at the start of a group, and that group holds a rejected triangle.
+          EXPECT_EQ(done % group, 0) << k->isa;
+          bool rejected = false;
+          for (int j = done; j < std::min(m, done + group); ++j) rejected |= want[std::size_t(j)] == nullptr;
+          EXPECT_TRUE(rejected) << k->isa << " stopped at " << done << " of " << m << " without cause";
+          ++stopped;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(stopped, 10);
 }
 
 }  // namespace
