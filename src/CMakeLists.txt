@@ -19,6 +19,10 @@ target_sources(shade PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kernels/dispatch.cpp)
 # SSE2 on x86-64, NEON on aarch64) is always built; SHADE_SIMD adds AVX2 and AVX-512 on x86-64.
 file(GLOB SHADE_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*_kernel.cpp)
 list(APPEND SHADE_KERNEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/kernels/table.cpp)
+# The lighting kernel is held to the scalar equation within a tolerance (not bit for bit, as
+# the raster and setup kernels are), so it may fuse multiplies and adds: its polynomials
+# (pow) are chains of them, and fused they take half the latency.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kernels/lighting_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=fast)
 set(SHADE_ISAS baseline)
 set(SHADE_ISA_FLAGS_baseline "")
 if(SHADE_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")

@@ -8,6 +8,19 @@ namespace shade::detail::SHADE_ISA {
 
 namespace {
 inline vf dot3(vf ax, vf ay, vf az, vf bx, vf by, vf bz) { return ax * bx + ay * by + az * bz; }
+
+constexpr float kFloatMin = 1.17549435e-38f, kFloatMax = 3.40282347e38f;
+
+// 1 / sqrt(len2) where len2 > 0, 0 elsewhere. The estimate and a Newton step (simd.hpp's
+// rsqrt) for normal finite values, the exact division when a lane is denormal or infinite.
+inline vf inv_length(vf len2) {
+  const vi positive = len2 > 0.0f;
+  const vf safe = select(positive, len2, splat(1.0f));
+  const bool exact = any((safe < kFloatMin) | ~(safe <= kFloatMax));
+  return select(positive, exact ? 1.0f / sqrt(safe) : rsqrt(safe), splat(0.0f));
+}
+// 1 / x for x >= 1e-30 (the attenuation's denominator), exact when a lane is infinite or NaN.
+inline vf inverse(vf x) { return any(~(x <= kFloatMax)) ? 1.0f / x : rcp(x); }
 }  // namespace
 
 void light_points(const KernelLighting& L, const KernelSurface& S, int count, const KernelOutput& O) {
@@ -17,7 +30,7 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
     vf nx = load(S.normal[0] + j), ny = load(S.normal[1] + j), nz = load(S.normal[2] + j);
     if (S.normalize_normals) {
       const vf len2 = dot3(nx, ny, nz, nx, ny, nz);
-      const vf inv = 1.0f / sqrt(select(len2 > 0.0f, len2, splat(1.0f)));
+      const vf inv = inv_length(len2);  // a zero normal stays zero
       nx *= inv;
       ny *= inv;
       nz *= inv;
@@ -34,8 +47,7 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
     vf sr = splat(0.0f), sg = splat(0.0f), sb = splat(0.0f);
     vf ex = splat(0.0f), ey = splat(0.0f), ez = splat(1.0f);
     if (L.local_viewer) {
-      const vf len2 = dot3(px, py, pz, px, py, pz);
-      const vf inv = select(len2 > 0.0f, 1.0f / sqrt(select(len2 > 0.0f, len2, splat(1.0f))), splat(0.0f));
+      const vf inv = inv_length(dot3(px, py, pz, px, py, pz));
       ex = -px * inv;
       ey = -py * inv;
       ez = -pz * inv;
@@ -46,8 +58,8 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
       if (l.positional) {
         const vf dx = l.position[0] - px, dy = l.position[1] - py, dz = l.position[2] - pz;
         const vf d2 = dot3(dx, dy, dz, dx, dy, dz);
-        const vf d = sqrt(d2);
-        const vf inv = select(d > 0.0f, 1.0f / select(d > 0.0f, d, splat(1.0f)), splat(0.0f));
+        const vf inv = inv_length(d2);
+        const vf d = d2 * inv;  // 0 at the light
         lx = dx * inv;
         ly = dy * inv;
         lz = dz * inv;
@@ -59,7 +71,7 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
           if (!any(in_cone)) continue;  // no point of these in the cone: the light adds nothing
         }
         factor = splat(1.0f);
-        if (l.attenuated) factor = 1.0f / max(l.k0 + l.k1 * d + l.k2 * d2, splat(1e-30f));
+        if (l.attenuated) factor = inverse(max(l.k0 + l.k1 * d + l.k2 * d2, splat(1e-30f)));
         if (l.spot) factor *= select(in_cone, pow(max(t, splat(0.0f)), splat(l.spot_exponent)), splat(0.0f));
       } else {
         if (l.directional_spot == 0.0f) continue;  // outside a directional spot's cone everywhere
@@ -80,8 +92,7 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
         hx = lx + ex;
         hy = ly + ey;
         hz = lz + ez;
-        const vf len2 = dot3(hx, hy, hz, hx, hy, hz);
-        const vf inv = select(len2 > 0.0f, 1.0f / sqrt(select(len2 > 0.0f, len2, splat(1.0f))), splat(0.0f));
+        const vf inv = inv_length(dot3(hx, hy, hz, hx, hy, hz));
         hx *= inv;
         hy *= inv;
         hz *= inv;

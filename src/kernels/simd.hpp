@@ -78,6 +78,40 @@ inline vf sqrt(vf a) {
 #endif
 }
 
+// 1 / sqrt(a) and 1 / a for normal positive floats, from the hardware estimate (14 bits with
+// AVX-512, 12 otherwise) and one Newton step: within 2 ulp or so of the correctly rounded
+// value, without the divider (a division or square root of a whole vector costs as much as
+// a dozen multiplies). For the lighting kernel, whose results are held to 1e-4 of the scalar
+// equation; the raster kernel, held to the scalar path bit for bit, divides.
+inline vf rsqrt(vf a) {
+#if defined(__AVX512F__)
+  const vf r = reinterpret_cast<vf>(_mm512_rsqrt14_ps(reinterpret_cast<__m512>(a)));
+#elif defined(__AVX__)
+  const vf r = reinterpret_cast<vf>(_mm256_rsqrt_ps(reinterpret_cast<__m256>(a)));
+#elif defined(__SSE2__)
+  const vf r = reinterpret_cast<vf>(_mm_rsqrt_ps(reinterpret_cast<__m128>(a)));
+#else
+  return 1.0f / sqrt(a);
+#endif
+#if defined(__SSE2__)
+  return r * (1.5f - (0.5f * a) * (r * r));
+#endif
+}
+inline vf rcp(vf a) {
+#if defined(__AVX512F__)
+  const vf r = reinterpret_cast<vf>(_mm512_rcp14_ps(reinterpret_cast<__m512>(a)));
+#elif defined(__AVX__)
+  const vf r = reinterpret_cast<vf>(_mm256_rcp_ps(reinterpret_cast<__m256>(a)));
+#elif defined(__SSE2__)
+  const vf r = reinterpret_cast<vf>(_mm_rcp_ps(reinterpret_cast<__m128>(a)));
+#else
+  return 1.0f / a;
+#endif
+#if defined(__SSE2__)
+  return r * (2.0f - a * r);
+#endif
+}
+
 inline vi to_int_trunc(vf a) { return __builtin_convertvector(a, vi); }
 inline vf to_float(vi a) { return __builtin_convertvector(a, vf); }
 inline vf floor(vf a) {
@@ -189,15 +223,14 @@ inline vf log2(vf x) {
   vi big = m > 1.41421356f;
   m = select(big, m * 0.5f, m);
   e = select_i(big, e + 1, e);
-  const vf t = (m - 1.0f) / (m + 1.0f);
+  const vf t = (m - 1.0f) * rcp(m + 1.0f);  // m + 1 in [1.7, 2.5]
   const vf t2 = t * t;
-  // 2 atanh(t) / ln 2 = log2(m); series to t^11.
-  vf p = splat(2.0f / 11.0f);
-  p = p * t2 + 2.0f / 9.0f;
-  p = p * t2 + 2.0f / 7.0f;
-  p = p * t2 + 2.0f / 5.0f;
-  p = p * t2 + 2.0f / 3.0f;
-  p = p * t2 + 2.0f;
+  // 2 atanh(t) / ln 2 = log2(m); series to t^11, evaluated in pairs (Estrin's scheme: a
+  // shorter chain of dependent operations than Horner's).
+  const vf t4 = t2 * t2;
+  const vf q01 = 2.0f + t2 * (2.0f / 3.0f), q23 = 2.0f / 5.0f + t2 * (2.0f / 7.0f);
+  const vf q45 = 2.0f / 9.0f + t2 * (2.0f / 11.0f);
+  const vf p = q01 + t4 * (q23 + t4 * q45);
   return to_float(e) + p * t * 1.44269504088896341f;
 }
 
@@ -207,14 +240,12 @@ inline vf exp2(vf y) {
   y = min(max(y, splat(-126.0f)), splat(127.0f));
   const vf n = floor(y + 0.5f);
   const vf f = y - n;
-  vf p = splat(1.525273380405984e-05f);
-  p = p * f + 1.5403530393381608e-04f;
-  p = p * f + 1.3333558146428443e-03f;
-  p = p * f + 9.618129107628477e-03f;
-  p = p * f + 5.550410866482158e-02f;
-  p = p * f + 2.402265069591007e-01f;
-  p = p * f + 6.931471805599453e-01f;
-  p = p * f + 1.0f;
+  // Estrin's scheme, as in log2.
+  const vf f2 = f * f, f4 = f2 * f2;
+  const vf q01 = 1.0f + f * 6.931471805599453e-01f, q23 = 2.402265069591007e-01f + f * 5.550410866482158e-02f;
+  const vf q45 = 9.618129107628477e-03f + f * 1.3333558146428443e-03f;
+  const vf q67 = 1.5403530393381608e-04f + f * 1.525273380405984e-05f;
+  const vf p = (q01 + f2 * q23) + f4 * (q45 + f2 * q67);
   const vi e = (to_int_trunc(n) + 127) << 23;
   return p * reinterpret_cast<vf>(e);
 }
