@@ -151,16 +151,38 @@ struct Renderer::Impl {
 
   void emit(const SetupHeader* t) {
     ++stats.triangles_drawn;
-    if (backend == Backend::Reference)
+    if (backend == Backend::Reference) {
       in_order.push_back(t);
-    else
+    } else {
+      merge_tasks();
       bins.add(t);
+    }
+  }
+
+  // Entries of the last large draw stay in the binning tasks' bins (no copy) until something
+  // else is binned; the flush draws `bins` first, then the tasks' in task order.
+  bool tasks_pending = false;
+  bool queued() const { return !bins.empty() || tasks_pending; }
+  void merge_tasks() {
+    if (!tasks_pending) return;
+    pool.parallel_for(bins.tile_count(), [&](int tile, int) {
+      for (TileBins& local : task_bins) bins.append(tile, local);
+    });
+    for (TileBins& local : task_bins) local.clear();
+    tasks_pending = false;
+  }
+  std::size_t tile_entries(int tile) const {
+    std::size_t n = bins.bin(tile).size();
+    if (tasks_pending)
+      for (const TileBins& local : task_bins) n += local.bin(tile).size();
+    return n;
   }
 
   // A clear of the tiled back end waits for the flush and is done tile by tile, by the worker
   // that then draws the tile: in parallel, and while the tile's memory is in that core's cache.
   bool clear_pending = false;
   std::vector<int> tile_order;
+  std::vector<std::size_t> tile_size;
   ClearValues clear_queued;
   Rect clear_area;
 
@@ -170,6 +192,8 @@ struct Renderer::Impl {
       // Nothing to write into: drop what was queued.
       in_order.clear();
       bins.clear();
+      for (TileBins& local : task_bins) local.clear();
+      tasks_pending = false;
       clear_pending = false;
       arena.reset();
       for (auto& a : worker_arenas) a->reset();
@@ -179,12 +203,14 @@ struct Renderer::Impl {
     if (backend == Backend::Reference) {
       for (const SetupHeader* t : in_order) raster_primitive_reference(*t, fb);
       in_order.clear();
-    } else if (!bins.empty() || clear_pending) {
+    } else if (queued() || clear_pending) {
       // The busiest tiles first (longest first keeps the workers' loads even at the end).
       tile_order.resize(std::size_t(bins.tile_count()));
       for (int i = 0; i < bins.tile_count(); ++i) tile_order[std::size_t(i)] = i;
+      tile_size.resize(std::size_t(bins.tile_count()));
+      for (int i = 0; i < bins.tile_count(); ++i) tile_size[std::size_t(i)] = tile_entries(i);
       std::stable_sort(tile_order.begin(), tile_order.end(),
-                       [&](int a, int b) { return bins.bin(a).size() > bins.bin(b).size(); });
+                       [&](int a, int b) { return tile_size[std::size_t(a)] > tile_size[std::size_t(b)]; });
       pool.parallel_for(bins.tile_count(), [&](int order, int worker) {
         const int tile = tile_order[std::size_t(order)];
         const Rect r = bins.tile_rect(tile);
@@ -194,10 +220,17 @@ struct Renderer::Impl {
           const int y1 = std::min(r.y + r.height, clear_area.y + clear_area.height);
           if (x0 < x1 && y0 < y1) clear_rect(fb, Rect{x0, y0, x1 - x0, y1 - y0}, clear_queued);
         }
-        if (!bins.bin(tile).empty())
-          rasterize_tile(bins.bin(tile), bins.draws(), r, fb, *tile_scratch[std::size_t(worker)]);
+        if (tile_size[std::size_t(tile)] == 0) return;
+        TileScratch& scratch = *tile_scratch[std::size_t(worker)];
+        scratch.parts.clear();
+        scratch.parts.push_back(&bins.bin(tile));
+        if (tasks_pending)
+          for (const TileBins& local : task_bins) scratch.parts.push_back(&local.bin(tile));
+        rasterize_tile(scratch.parts.data(), int(scratch.parts.size()), bins.draws(), r, fb, scratch);
       });
       bins.clear();
+      for (TileBins& local : task_bins) local.clear();
+      tasks_pending = false;
       clear_pending = false;
     }
     arena.reset();
@@ -449,6 +482,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   };
   const std::size_t triangles = count / 3;
   const int tasks = kTasksPerWorker * pool.size();
+  merge_tasks();  // what is binned now goes after the last draw's entries
   if (!tiled || tasks == 1 || triangles < kParallelSetupTriangles) {
     setup_range(0, triangles, arena, stats, tiled ? &bins : nullptr);
     return Status::success();
@@ -462,10 +496,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
     setup_range(first, last, arena_of(worker), counts, &task_bins[std::size_t(task)]);
     task_stats[std::size_t(task)] = counts;
   });
-  pool.parallel_for(bins.tile_count(), [&](int tile, int) {
-    for (TileBins& local : task_bins) bins.append(tile, local);
-  });
-  for (TileBins& local : task_bins) local.clear();
+  tasks_pending = true;
   for (const RenderStats& t : task_stats) {
     stats.triangles_drawn += t.triangles_drawn;
     stats.triangles_culled += t.triangles_culled;
@@ -499,7 +530,7 @@ void Renderer::clear(Framebuffer& target, std::optional<glm::vec4> color, std::o
   const Rect r = clip_to_view(area, target.width(), target.height());
   if (r.width == 0 || r.height == 0) return;
   // Draws queued before the clear are drawn first; so is an earlier clear.
-  if (!m.bins.empty() || m.clear_pending || !m.in_order.empty()) m.flush();
+  if (m.queued() || m.clear_pending || !m.in_order.empty()) m.flush();
   if (m.backend == Backend::Reference) {
     clear_rect(m.target_view, r, values);
     return;

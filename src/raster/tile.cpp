@@ -177,14 +177,16 @@ private:
 
 }  // namespace
 
-void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const DrawState*>& draws, const Rect& tile,
-                    const FramebufferView& fb, TileScratch& s) {
+void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, const std::vector<const DrawState*>& draws,
+                    const Rect& tile, const FramebufferView& fb, TileScratch& s) {
   const Kernels& k = kernels();
   KernelTile ktile{tile.x, tile.y, tile.width, tile.height, s.winners, 0};
   const KernelTarget target{fb.color, fb.color_stride, fb.depth, fb.width};
   DeferredPhong deferred(tile, fb, s);
   s.arena.reset();
-  s.setups.resize(bin.size());
+  std::size_t total = 0;
+  for (int part = 0; part < part_count; ++part) total += parts[part]->size();
+  s.setups.resize(total);
   std::uint64_t culled = 0;  // binning counted these triangles already
   bool pending = false;
   bool winners_clean = false;
@@ -192,7 +194,6 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const Dr
   // triangles come from all over their draws' vertex arrays. Entries are set up a batch at a
   // time (kSetupBatch, through the SIMD setup kernel), so fetch past the next batch.
   constexpr std::size_t kAhead = 6 + kSetupBatch;
-  std::size_t batch_end = 0;  // s.setups[i] holds entry i's setup for i < batch_end
   auto prefetch = [&](const BinEntry& e) {
     if (e.prebuilt()) {
       __builtin_prefetch(&e.setup());
@@ -205,54 +206,61 @@ void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const Dr
       if (st.record_stride > 16) __builtin_prefetch(rec + st.record_stride - 1);  // more than a cache line
     }
   };
-  for (std::size_t i = 0; i < std::min(kAhead, bin.size()); ++i) prefetch(bin[i]);
-  for (std::size_t i = 0; i < bin.size(); ++i) {
-    if (i + kAhead < bin.size()) prefetch(bin[i + kAhead]);
-    const BinEntry& e = bin[i];
-    const SetupHeader* p;
-    if (e.prebuilt()) {
-      p = &e.setup();
-    } else if (i < batch_end) {
-      p = s.setups[i];
-    } else {
-      const DrawState& st = *draws[e.draw];
-      // This entry and the next ones of the same draw, set up together.
-      std::uint32_t indices[3 * kSetupBatch];
-      std::size_t m = 0;
-      while (m < std::size_t(kSetupBatch) && i + m < bin.size() && bin[i + m].draw == e.draw) {
-        for (int j = 0; j < 3; ++j) indices[3 * m + std::size_t(j)] = bin[i + m].v[j];
-        ++m;
-      }
-      batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), s.arena, s.setups.data() + i));
-      if (i < batch_end) {
-        p = s.setups[i];
+  // The parts in order; `id` numbers the entries across them (setups[id], winner id + 1).
+  std::size_t base = 0;
+  for (int part = 0; part < part_count; base += parts[part]->size(), ++part) {
+    const std::vector<BinEntry>& bin = *parts[part];
+    std::size_t batch_end = 0;  // s.setups[base + i] holds entry i's setup for i < batch_end
+    for (std::size_t i = 0; i < std::min(kAhead, bin.size()); ++i) prefetch(bin[i]);
+    for (std::size_t i = 0; i < bin.size(); ++i) {
+      if (i + kAhead < bin.size()) prefetch(bin[i + kAhead]);
+      const std::size_t id = base + i;
+      const BinEntry& e = bin[i];
+      const SetupHeader* p;
+      if (e.prebuilt()) {
+        p = &e.setup();
+      } else if (i < batch_end) {
+        p = s.setups[id];
       } else {
-        const float* rec[3];
-        for (int j = 0; j < 3; ++j) rec[j] = record_of(st, e.v[j]);
-        p = setup_triangle(s.arena, st, record_window(rec[0]), record_window(rec[1]), record_window(rec[2]), rec[0],
-                           rec[1], rec[2], rec[2], culled);
-        if (!p) continue;
+        const DrawState& st = *draws[e.draw];
+        // This entry and the next ones of the same draw, set up together.
+        std::uint32_t indices[3 * kSetupBatch];
+        std::size_t m = 0;
+        while (m < std::size_t(kSetupBatch) && i + m < bin.size() && bin[i + m].draw == e.draw) {
+          for (int j = 0; j < 3; ++j) indices[3 * m + std::size_t(j)] = bin[i + m].v[j];
+          ++m;
+        }
+        batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), s.arena, s.setups.data() + id));
+        if (i < batch_end) {
+          p = s.setups[id];
+        } else {
+          const float* rec[3];
+          for (int j = 0; j < 3; ++j) rec[j] = record_of(st, e.v[j]);
+          p = setup_triangle(s.arena, st, record_window(rec[0]), record_window(rec[1]), record_window(rec[2]), rec[0],
+                             rec[1], rec[2], rec[2], culled);
+          if (!p) continue;
+        }
       }
-    }
-    const DrawState& st = *p->state;
-    if (p->kind == SetupKind::Triangle && st.use_kernel) {
-      if (!winners_clean) {
-        std::memset(s.winners, 0, sizeof s.winners);
-        winners_clean = true;
+      const DrawState& st = *p->state;
+      if (p->kind == SetupKind::Triangle && st.use_kernel) {
+        if (!winners_clean) {
+          std::memset(s.winners, 0, sizeof s.winners);
+          winners_clean = true;
+        }
+        const auto& t = static_cast<const TriangleSetup&>(*p);
+        s.setups[id] = &t;
+        ktile.winners_live = pending ? 1 : 0;
+        k.raster_triangle(t, st.raster, ktile, target, std::int32_t(id + 1));
+        pending |= st.raster.mode == kRasterDeferred;
+        continue;
       }
-      const auto& t = static_cast<const TriangleSetup&>(*p);
-      s.setups[i] = &t;
-      ktile.winners_live = pending ? 1 : 0;
-      k.raster_triangle(t, st.raster, ktile, target, std::int32_t(i + 1));
-      pending |= st.raster.mode == kRasterDeferred;
-      continue;
+      // The scalar path writes colours the winners do not know of: light what is pending first.
+      if (pending) {
+        deferred.resolve();
+        pending = false;
+      }
+      raster_primitive_tile(*p, tile, fb);
     }
-    // The scalar path writes colours the winners do not know of: light what is pending first.
-    if (pending) {
-      deferred.resolve();
-      pending = false;
-    }
-    raster_primitive_tile(*p, tile, fb);
   }
   if (pending) deferred.resolve();
 }

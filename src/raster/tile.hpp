@@ -25,10 +25,13 @@ struct TileScratch {
   std::int32_t pixel_x[kBatch], pixel_y[kBatch];
   FrameArena arena{std::size_t{256} << 10};     // setups made in this tile
   std::vector<const TriangleSetup*> setups;      // the setup of each bin entry (deferred Phong)
+  std::vector<const std::vector<BinEntry>*> parts;  // the renderer's list of a tile's bin parts
 };
 
-// `draws`: the bins' draw slots (TileBins::draws()).
-void rasterize_tile(const std::vector<BinEntry>& bin, const std::vector<const DrawState*>& draws, const Rect& tile,
-                    const FramebufferView& fb, TileScratch& scratch);
+// The tile's bin entries in `parts` (drawn in order, one part after another: the bin of the
+// renderer's TileBins, then those of binning tasks not merged into it); `draws`: the draw
+// slots (TileBins::draws()).
+void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, const std::vector<const DrawState*>& draws,
+                    const Rect& tile, const FramebufferView& fb, TileScratch& scratch);
 
 }  // namespace shade::detail

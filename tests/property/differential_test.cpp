@@ -280,6 +280,16 @@ TEST(Differential, LargeDraws) {
                                         {true, true, true, true}, std::nullopt});
   compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(f, r, fb, false); }, "large_draw");
   compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(f, r, fb, true); }, "large_draw_ids", 0);
+  // Large, small, large, large, without the depth test (the last writer wins): a large draw's
+  // entries wait in the binning tasks' bins until the next draw, which must come after them
+  // in every tile.
+  // (Draws of 4096 triangles or more are binned in parallel.)
+  TriangleFrame mixed = random_frame(rng, size, 13600, -3);
+  mixed.draws.clear();
+  for (const auto& [first, count] : {std::pair<std::size_t, std::size_t>{0, 4500}, {4500, 100}, {4600, 4500}, {9100, 4500}})
+    mixed.draws.push_back(TriangleFrame::Draw{first, count, CompareFunc::Always, false, true, false, false,
+                                              {true, true, true, true}, std::nullopt});
+  compare_configs(size, [&](Renderer& r, Framebuffer& fb) { draw_frame(mixed, r, fb, false); }, "large_draws_mixed");
   std::vector<std::shared_ptr<Mesh>> meshes;
   Scene scene = random_scene(rng, size, meshes);
   auto fine = std::make_shared<Mesh>(make_sphere(1.2f, 100, 50));  // 9800 triangles
