@@ -44,113 +44,120 @@ struct Span {
   vi flat;                          // the packed flat colour (kRasterFlat)
 };
 
+// Lane i of a block of BW columns is pixel (i % BW, i / BW) of the block.
+template <int BW> inline vi block_col() {
+  vi v;
+  for (int i = 0; i < kLanes; ++i) v[i] = i % BW;
+  return v;
+}
+template <int BW> inline vi block_row() {
+  vi v;
+  for (int i = 0; i < kLanes; ++i) v[i] = i / BW;
+  return v;
+}
+
+// One block whose first pixel is (bx, y), `rows` rows of it inside the rectangle: the covered
+// lanes `mask` through the depth test, then their colour (or winner). Rows past `rows` are
+// neither read nor written. Only in a tile narrower than a block (the last tile column of a
+// narrow framebuffer) can lanes fall outside the framebuffer; those blocks go lane by lane.
+template <int BW>
+inline void shade_block(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
+                        const KernelTarget& target, std::int32_t winner_id, const Span& sp, vi mask, std::int32_t bx,
+                        std::int32_t y, int rows) {
+  const vi col = block_col<BW>(), row = block_row<BW>();
+  const vi px = col + bx, py = row + y;
+  const bool full = bx + BW <= target.width;
+  const vf fx = to_float(px - t.x0), fy = to_float(py - t.y0);
+  // Depth (the scalar path's plane evaluation: c + dx * fx + dy * fy).
+  if (rs.depth_test) {
+    const vf z = t.z.c + t.z.dx * fx + t.z.dy * fy;
+    const vf zc = select(z > rs.depth_min, select(z < rs.depth_max, z, splat(rs.depth_max)), splat(rs.depth_min));
+    float* dp = target.depth + std::ptrdiff_t(target.width) * y + bx;
+    vf stored;
+    if (full) {
+      stored = load_rows<BW>(dp, target.width, rows);
+    } else {
+      for (int i = 0; i < kLanes; ++i) stored[i] = mask[i] ? dp[std::ptrdiff_t(row[i]) * target.width + col[i]] : 0.0f;
+    }
+    mask &= depth_compare(rs.depth_func, zc, stored);
+    if (!any(mask)) return;
+    if (rs.depth_write) {
+      const vf nz = select(mask, zc, stored);
+      if (full) {
+        store_rows<BW>(dp, target.width, rows, nz);
+      } else {
+        for (int i = 0; i < kLanes; ++i)
+          if (mask[i]) dp[std::ptrdiff_t(row[i]) * target.width + col[i]] = nz[i];
+      }
+    }
+  }
+  if (rs.mode == kRasterDepthOnly) return;
+  // Winners: 64 int32 a tile row; the block's lanes are inside the tile's rows and columns
+  // (or, in a narrow last tile, inside the row's 64 entries).
+  std::int32_t* win = tile.winners + (y - tile.y) * 64 + (bx - tile.x);
+  if (rs.mode == kRasterDeferred) {
+    store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(winner_id), load_rows_i<BW>(win, 64, rows)));
+    return;
+  }
+  vi rgba;
+  if (rs.mode == kRasterFlat) {
+    rgba = sp.flat;
+  } else {
+    const float* at = t.attributes;
+    const vf r = 1.0f / (t.inv_w.c + t.inv_w.dx * fx + t.inv_w.dy * fy);
+    const vf b1 = (t.bw1.c + t.bw1.dx * fx + t.bw1.dy * fy) * r;
+    const vf b2 = (t.bw2.c + t.bw2.dx * fx + t.bw2.dy * fy) * r;
+    rgba = splat_i(0);
+    for (int c = 0; c < 4; ++c) {
+      const vf v = at[3 * c] + b1 * at[3 * c + 1] + b2 * at[3 * c + 2];
+      rgba |= unorm8(v) << (8 * c);
+    }
+  }
+  // A written pixel is no deferred triangle's any more.
+  if (tile.winners_live) store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(0), load_rows_i<BW>(win, 64, rows)));
+  const std::ptrdiff_t color_stride = target.color_stride / 4;  // RGBA8 pixels
+  std::int32_t* dst = reinterpret_cast<std::int32_t*>(target.color + target.color_stride * y) + bx;
+  if (full) {
+    const vi old = load_rows_i<BW>(dst, color_stride, rows);
+    const vi merged = (rgba & splat_i(std::int32_t(rs.color_mask))) | (old & splat_i(std::int32_t(~rs.color_mask)));
+    store_rows_i<BW>(dst, color_stride, rows, select_i(mask, merged, old));
+  } else {
+    for (int i = 0; i < kLanes; ++i) {
+      if (!mask[i]) continue;
+      std::uint8_t* p = reinterpret_cast<std::uint8_t*>(dst + std::ptrdiff_t(row[i]) * color_stride + col[i]);
+      std::int32_t old;
+      std::memcpy(&old, p, 4);
+      const std::int32_t merged = (rgba[i] & std::int32_t(rs.color_mask)) | (old & ~std::int32_t(rs.color_mask));
+      std::memcpy(p, &merged, 4);
+    }
+  }
+}
+
 // The rectangle in blocks of BW x (kLanes / BW) pixels, left to right, bottom to top. A block
 // starts at its first pixel (unaligned loads), but never reaches past the tile's right edge into
 // the next tile, which another thread owns: the last block of a row moves left to end at the
-// tile's edge and masks the lanes the block before it drew. Rows past the rectangle are neither
-// read nor written. Only in a tile narrower than a block (the last tile column of a narrow
-// framebuffer) can lanes fall outside the framebuffer; those blocks go lane by lane.
+// tile's edge and masks the lanes the block before it drew.
 template <int BW>
 void raster_blocks(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
                    const KernelTarget& target, std::int32_t winner_id, const ActiveEdges& ed, const Span& sp) {
   constexpr int BH = kLanes / BW;
-  vi col, row;
-  for (int i = 0; i < kLanes; ++i) {
-    col[i] = i % BW;
-    row[i] = i / BW;
-  }
+  const vi col = block_col<BW>(), row = block_row<BW>();
   vi lane_edge[3];
   for (int k = 0; k < ed.count; ++k) lane_edge[k] = col * ed.a[k] + row * ed.b[k];
-  const vi keep_mask = splat_i(std::int32_t(~rs.color_mask));
-  const vi write_mask = splat_i(std::int32_t(rs.color_mask));
-  const float* at = t.attributes;
   const std::int32_t tile_x1 = tile.x + tile.width;
-  const std::ptrdiff_t color_stride = target.color_stride / 4;  // RGBA8 pixels
-  const bool deferred = rs.mode == kRasterDeferred;
-
   for (std::int32_t y = sp.ry0; y < sp.ry1; y += BH) {
     const int rows = sp.ry1 - y < BH ? sp.ry1 - y : BH;
-    const vi py = row + y;
-    const vi rows_in = py < sp.ry1;
-    const vf fy = to_float(py - t.y0);
-    float* depth_row = target.depth + std::ptrdiff_t(target.width) * y;
-    std::int32_t* color_row = reinterpret_cast<std::int32_t*>(target.color + target.color_stride * y);
-    std::int32_t* win_row = tile.winners + (y - tile.y) * 64;
+    const vi rows_in = (row + y) < sp.ry1;
+    std::int32_t row_base[3];  // the edges at the row's first block
+    for (int k = 0; k < ed.count; ++k) row_base[k] = ed.e0[k] + ed.b[k] * (y - sp.ry0);
     for (std::int32_t x = sp.rx0; x < sp.rx1; x += BW) {
       std::int32_t bx = x;
       if (bx + BW > tile_x1 && tile.width >= BW) bx = tile_x1 - BW;
       const vi px = col + bx;
       vi mask = rows_in & (px >= x) & (px < sp.rx1);
-      for (int k = 0; k < ed.count; ++k) {
-        const std::int32_t base = ed.e0[k] + ed.a[k] * (bx - sp.rx0) + ed.b[k] * (y - sp.ry0);
-        mask &= (lane_edge[k] + base) > 0;
-      }
+      for (int k = 0; k < ed.count; ++k) mask &= (lane_edge[k] + (row_base[k] + ed.a[k] * (bx - sp.rx0))) > 0;
       if (!any(mask)) continue;
-      const bool full = bx + BW <= target.width;
-      const vf fx = to_float(px - t.x0);
-      // Depth (the scalar path's plane evaluation: c + dx * fx + dy * fy).
-      if (rs.depth_test) {
-        const vf z = t.z.c + t.z.dx * fx + t.z.dy * fy;
-        const vf zc = select(z > rs.depth_min, select(z < rs.depth_max, z, splat(rs.depth_max)), splat(rs.depth_min));
-        float* dp = depth_row + bx;
-        vf stored;
-        if (full) {
-          stored = load_rows<BW>(dp, target.width, rows);
-        } else {
-          for (int i = 0; i < kLanes; ++i)
-            stored[i] = mask[i] ? dp[std::ptrdiff_t(row[i]) * target.width + col[i]] : 0.0f;
-        }
-        mask &= depth_compare(rs.depth_func, zc, stored);
-        if (!any(mask)) continue;
-        if (rs.depth_write) {
-          const vf nz = select(mask, zc, stored);
-          if (full) {
-            store_rows<BW>(dp, target.width, rows, nz);
-          } else {
-            for (int i = 0; i < kLanes; ++i)
-              if (mask[i]) dp[std::ptrdiff_t(row[i]) * target.width + col[i]] = nz[i];
-          }
-        }
-      }
-      if (rs.mode == kRasterDepthOnly) continue;
-      // Winners: 64 int32 a tile row; the block's lanes are inside the tile's rows and columns
-      // (or, in a narrow last tile, inside the row's 64 entries).
-      std::int32_t* win = win_row + (bx - tile.x);
-      if (deferred) {
-        store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(winner_id), load_rows_i<BW>(win, 64, rows)));
-        continue;
-      }
-      vi rgba;
-      if (rs.mode == kRasterFlat) {
-        rgba = sp.flat;
-      } else {
-        const vf r = 1.0f / (t.inv_w.c + t.inv_w.dx * fx + t.inv_w.dy * fy);
-        const vf b1 = (t.bw1.c + t.bw1.dx * fx + t.bw1.dy * fy) * r;
-        const vf b2 = (t.bw2.c + t.bw2.dx * fx + t.bw2.dy * fy) * r;
-        rgba = splat_i(0);
-        for (int c = 0; c < 4; ++c) {
-          const vf v = at[3 * c] + b1 * at[3 * c + 1] + b2 * at[3 * c + 2];
-          rgba |= unorm8(v) << (8 * c);
-        }
-      }
-      // A written pixel is no deferred triangle's any more.
-      if (tile.winners_live)
-        store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(0), load_rows_i<BW>(win, 64, rows)));
-      std::int32_t* dst = color_row + bx;
-      if (full) {
-        const vi old = load_rows_i<BW>(dst, color_stride, rows);
-        const vi merged = (rgba & write_mask) | (old & keep_mask);
-        store_rows_i<BW>(dst, color_stride, rows, select_i(mask, merged, old));
-      } else {
-        for (int i = 0; i < kLanes; ++i) {
-          if (!mask[i]) continue;
-          std::uint8_t* p = reinterpret_cast<std::uint8_t*>(dst + std::ptrdiff_t(row[i]) * color_stride + col[i]);
-          std::int32_t old;
-          std::memcpy(&old, p, 4);
-          const std::int32_t merged = (rgba[i] & std::int32_t(rs.color_mask)) | (old & ~std::int32_t(rs.color_mask));
-          std::memcpy(p, &merged, 4);
-        }
-      }
+      shade_block<BW>(t, rs, tile, target, winner_id, sp, mask, bx, y, rows);
     }
   }
 }
@@ -169,6 +176,42 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
   sp.ry1 = t.y1 < tile.y + tile.height ? t.y1 : tile.y + tile.height;
   if (sp.rx0 >= sp.rx1 || sp.ry0 >= sp.ry1) return;
 
+  sp.flat = splat_i(0);
+  if (rs.mode == kRasterFlat) {
+    const float* f = &t.flat_color.x;
+    std::int32_t packed = 0;
+    for (int c = 0; c < 4; ++c) {
+      float v = f[c];
+      v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+      packed |= std::int32_t(static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c));
+    }
+    sp.flat = splat_i(packed);
+  }
+
+  // A small triangle (the common case in a dense mesh) whose rectangle fits one block of
+  // 4 x (kLanes / 4) pixels: its edges evaluated straight at the block's pixels, in int32
+  // when they fit (|c| < 2^30, |a|, |b| < 2^14, pixel coordinates below 2^14: every sum stays
+  // below 2^31), without the edge analysis and block choice of larger triangles. The same
+  // integers as the reduced edge equations stepped below, so the same coverage.
+  {
+    constexpr int TW = 4, TH = kLanes / TW;
+    const std::int32_t tile_x1 = tile.x + tile.width;
+    if (sp.rx1 - sp.rx0 <= TW && sp.ry1 - sp.ry0 <= TH && tile.width >= TW) {
+      bool fits = true;
+      for (int k = 0; k < 3; ++k)
+        fits &= t.c[k] < (std::int64_t(1) << 30) && t.c[k] > -(std::int64_t(1) << 30) && t.a[k] < (1 << 14) &&
+                t.a[k] > -(1 << 14) && t.b[k] < (1 << 14) && t.b[k] > -(1 << 14);
+      if (fits) {
+        const std::int32_t bx = sp.rx0 + TW > tile_x1 ? tile_x1 - TW : sp.rx0;
+        const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
+        vi mask = (px >= sp.rx0) & (px < sp.rx1) & (py < sp.ry1);
+        for (int k = 0; k < 3; ++k) mask &= (std::int32_t(t.c[k]) + t.a[k] * px + t.b[k] * py) > 0;
+        if (any(mask)) shade_block<TW>(t, rs, tile, target, winner_id, sp, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
+        return;
+      }
+    }
+  }
+
   // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped.
   ActiveEdges ed;
   for (int k = 0; k < 3; ++k) {
@@ -183,18 +226,6 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
     ed.a[ed.count] = std::int32_t(a);
     ed.b[ed.count] = std::int32_t(b);
     ++ed.count;
-  }
-
-  sp.flat = splat_i(0);
-  if (rs.mode == kRasterFlat) {
-    const float* f = &t.flat_color.x;
-    std::int32_t packed = 0;
-    for (int c = 0; c < 4; ++c) {
-      float v = f[c];
-      v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-      packed |= std::int32_t(static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c));
-    }
-    sp.flat = splat_i(packed);
   }
 
   // The block shape with the fewest blocks (ties: the wider).

@@ -157,7 +157,8 @@ TEST(Kernels, RasterTriangleMatchesTheScalarTiledPath) {
       std::uint64_t culled = 0;
       for (int tri = 0; tri < 300; ++tri) {
         float v[3][8];
-        const float scale = tri % 3 == 0 ? 0.05f : 1.0f;  // many small triangles too
+        // Many small triangles too, and tiny ones (a pixel or two: the one-block path).
+        const float scale = tri % 3 == 0 ? 0.05f : tri % 3 == 1 ? 0.012f : 1.0f;
         const float ox = u(rng), oy = u(rng);
         for (auto& vert : v) {
           vert[0] = (ox + scale * (u(rng) - 0.5f)) * 2 - 1;
