@@ -48,6 +48,37 @@ struct KernelOutput {
 
 using LightPointsFn = void (*)(const KernelLighting&, const KernelSurface&, int count, const KernelOutput&);
 
+// The vertex stage (vertex_kernel.cpp). transform_vertices: `count` vertices from `first` of
+// the draw's arrays to clip and eye space (eye position divided by w) with their normals, into
+// SoA arrays of count entries rounded up to kKernelPadding.
+struct KernelVertexIn {
+  const float* positions;  // x, y, z (position_size 3) or x, y, z, w (4) per vertex
+  int position_size;
+  const float* normals;    // x, y, z per vertex, or nullptr: `normal` for every vertex
+  float normal[3];
+  float eye_from_object[16], clip_from_eye[16];  // column-major
+  float normal_matrix[9];                        // column-major
+  float rescale;
+  int normal_mode;  // shade::NormalMode
+};
+struct KernelVertexOut {
+  float* clip[4];
+  float* eye[3];
+  float* normal[3];
+};
+using TransformVerticesFn = void (*)(const KernelVertexIn& in, std::size_t first, int count, const KernelVertexOut& out);
+
+// window_vertices: for `count` vertex records (`stride` floats, the clip position first), the
+// outcode against the 7 clip planes (0x80000000 for a non-finite position) and, where it is 0,
+// the window position (setup.hpp's WindowVertex) at the start of its setup record.
+struct KernelWindowIn {
+  float planes[7][5];  // clip.hpp's ClipPlanes: p.x, p.y, p.z, p.w, d
+  float vx, vy, vw, vh;
+  float depth_near, depth_far;
+};
+using WindowVerticesFn = void (*)(const KernelWindowIn& in, const float* vertices, int stride, int count,
+                                  std::uint32_t* codes, float* records, int record_stride);
+
 struct TriangleSetup;  // setup/setup.hpp; kernels read its data members only
 struct DrawState;
 class FrameArena;
@@ -104,6 +135,8 @@ struct Kernels {
   LightPointsFn light_points;
   RasterTriangleFn raster_triangle;
   SetupTrianglesFn setup_triangles;
+  TransformVerticesFn transform_vertices;
+  WindowVerticesFn window_vertices;
 };
 
 // The table for this CPU: AVX-512, AVX2 or the baseline build, or the one SHADE_ISA names

@@ -5,6 +5,7 @@
 #include "clip/clip.hpp"
 #include "core/arena.hpp"
 #include "core/thread_pool.hpp"
+#include "kernels/kernels.hpp"
 #include "framebuffer/framebuffer_view.hpp"
 #include "lighting/lighting.hpp"
 #include "raster/raster.hpp"
@@ -353,23 +354,32 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, fb.width(), fb.height());
   const NormalTransform nt = make_normal_transform(c.eye_from_object);
   const int chunks = int((n + kVertexChunk - 1) / kVertexChunk);
+  KernelWindowIn win;
+  for (int i = 0; i < kClipPlanes; ++i) {
+    for (int k = 0; k < 4; ++k) win.planes[i][k] = planes.p[i][k];
+    win.planes[i][4] = planes.d[i];
+  }
+  win.vx = st.vx;
+  win.vy = st.vy;
+  win.vw = st.vw;
+  win.vh = st.vh;
+  win.depth_near = st.depth_near;
+  win.depth_far = st.depth_far;
+  const Kernels& kern = kernels();
   pool.parallel_for(chunks, [&](int chunk, int) {
     const std::size_t first = std::size_t(chunk) * kVertexChunk;
     const std::size_t m = std::min(kVertexChunk, n - first);
     float* out = verts + first * std::size_t(stride);
     process_vertices(c, st.lighting, st.layout, nt, first, m, out);
-    for (std::size_t k = 0; k < m; ++k) {
-      const float* v = out + k * std::size_t(stride);
-      const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
-      codes[first + k] = ok ? outcode(planes, v) : 0x80000000u;
-      if (codes[first + k] == 0) {
-        // A vertex outside the clip volume has no setup record: its triangles are clipped.
-        float* rec = records + (first + k) * std::size_t(rstride);
-        const WindowVertex w = window_vertex(st, v);
-        std::memcpy(rec, &w, sizeof w);
-        std::memcpy(rec + 4, v + 4, sizeof(float) * std::size_t(st.layout.count));
-      }
-    }
+    // Outcodes (0x80000000: not finite) and, for vertices inside the clip volume, setup records
+    // (a vertex outside has none: its triangles are clipped): window_vertices is outcode()
+    // and window_vertex() to the bit.
+    float* rec0 = records + first * std::size_t(rstride);
+    kern.window_vertices(win, out, stride, int(m), codes + first, rec0, rstride);
+    for (std::size_t k = 0; k < m; ++k)
+      if (codes[first + k] == 0)
+        std::memcpy(rec0 + k * std::size_t(rstride) + 4, out + k * std::size_t(stride) + 4,
+                    sizeof(float) * std::size_t(st.layout.count));
   });
 
   // Primitive assembly, clipping and setup, in submission order.

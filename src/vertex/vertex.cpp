@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace shade::detail {
@@ -107,6 +108,7 @@ namespace {
 constexpr int kBlock = 256;
 
 struct Block {
+  alignas(64) float clip[4][kBlock];
   alignas(64) float p[3][kBlock];
   alignas(64) float n[3][kBlock];
   alignas(64) float front[14][kBlock];
@@ -145,22 +147,28 @@ void process_vertices(const DrawCall& call, const LightingSetup& lighting,
   }
   const KernelLighting kernel_setup = kernel_lighting(lighting, klp);
   const Kernels& kern = kernels();
+  // Positions and normals through the transform kernel (GLM's arithmetic, lane by lane).
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec4) == 4 * sizeof(float));
+  KernelVertexIn vin;
+  vin.positions = call.positions.empty() ? &call.positions3.data()->x : &call.positions.data()->x;
+  vin.position_size = call.positions.empty() ? 3 : 4;
+  vin.normals = call.normals.empty() ? nullptr : &call.normals.data()->x;
+  for (int c = 0; c < 3; ++c) vin.normal[c] = call.normal[c];
+  std::memcpy(vin.eye_from_object, &call.eye_from_object[0][0], sizeof vin.eye_from_object);
+  std::memcpy(vin.clip_from_eye, &call.clip_from_eye[0][0], sizeof vin.clip_from_eye);
+  std::memcpy(vin.normal_matrix, &nt.matrix[0][0], sizeof vin.normal_matrix);
+  vin.rescale = nt.rescale;
+  vin.normal_mode = static_cast<int>(call.normal_mode);
   Block b;
   for (std::size_t done = 0; done < count; done += kBlock) {
     const int m = int(std::min<std::size_t>(kBlock, count - done));
+    kern.transform_vertices(vin, first + done, m, KernelVertexOut{{b.clip[0], b.clip[1], b.clip[2], b.clip[3]},
+                                                                 {b.p[0], b.p[1], b.p[2]},
+                                                                 {b.n[0], b.n[1], b.n[2]}});
     for (int k = 0; k < m; ++k) {
       const std::size_t i = first + done + std::size_t(k);
       float* o = out + (done + std::size_t(k)) * stride;
-      const glm::vec4 position = call.positions.empty() ? glm::vec4(call.positions3[i], 1.0f) : call.positions[i];
-      const glm::vec4 eye = call.eye_from_object * position;
-      const glm::vec4 clip = call.clip_from_eye * eye;
-      o[0] = clip.x; o[1] = clip.y; o[2] = clip.z; o[3] = clip.w;
-      const glm::vec3 p = eye.w != 0.0f ? glm::vec3(eye) / eye.w : glm::vec3(eye);
-      const glm::vec3 n = transform_normal(nt, call.normal_mode, call.normals.empty() ? call.normal : call.normals[i]);
-      for (int c = 0; c < 3; ++c) {
-        b.p[c][k] = p[c];
-        b.n[c][k] = n[c];
-      }
+      for (int c = 0; c < 4; ++c) o[c] = b.clip[c][k];
       if (vary_front || vary_back) {
         const glm::vec4 color = call.colors.empty() ? call.color : call.colors[i];
         float packed[kMaterialFloats];

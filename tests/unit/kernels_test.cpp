@@ -1,7 +1,9 @@
 // The SIMD kernels against their scalar references, for every instruction set this CPU runs:
 // light_points against lighting/light_surface (colour within 1e-4, far below 1/255),
 // raster_triangle against the scalar tiled rasterizer (coverage, depth and colour identical),
-// and setup_triangles against setup_triangle (every field of every setup identical).
+// setup_triangles against setup_triangle (every field of every setup identical), and the
+// vertex kernels against GLM's transforms, outcode() and window_vertex() (every bit).
+#include "clip/clip.hpp"
 #include "core/arena.hpp"
 #include "framebuffer/framebuffer_view.hpp"
 #include "kernels/kernels.hpp"
@@ -13,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <string>
 #include <tuple>
@@ -308,6 +311,134 @@ TEST(Kernels, SetupTrianglesMatchesSetupTriangle) {
   }
   EXPECT_GT(compared, 1000);
   EXPECT_GT(stopped, 10);
+}
+
+// Vertex transform: random matrices, positions (xyz and xyzw), per-vertex and constant normals,
+// each normal mode, counts that are not multiples of any lane count; the results must be GLM's
+// (and vertex.cpp's normal handling), bit for bit.
+TEST(Kernels, TransformVerticesIsGlmToTheBit) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  auto bits_equal = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (const Kernels* k : available()) {
+    for (int variant = 0; variant < 12; ++variant) {
+      const int count = 1 + variant * 7;
+      const std::size_t first = std::size_t(variant % 3);
+      const bool four = variant % 2 == 1, per_vertex_normals = variant % 4 != 3;
+      const NormalMode mode = static_cast<NormalMode>(variant % 3);
+      glm::mat4 eye_from_object, clip_from_eye;
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+          eye_from_object[c][r] = u(rng);
+          clip_from_eye[c][r] = u(rng);
+        }
+      if (variant == 5) eye_from_object[0][3] = eye_from_object[1][3] = eye_from_object[2][3] = eye_from_object[3][3] = 0.0f;  // eye w = 0
+      std::vector<float> positions((first + std::size_t(count)) * (four ? 4 : 3)), normals((first + std::size_t(count)) * 3);
+      for (float& x : positions) x = u(rng);
+      for (float& x : normals) x = u(rng);
+      if (variant == 7) normals[first * 3] = normals[first * 3 + 1] = normals[first * 3 + 2] = 0.0f;  // zero normal
+      const NormalTransform nt = make_normal_transform(eye_from_object);
+      KernelVertexIn in;
+      in.positions = positions.data();
+      in.position_size = four ? 4 : 3;
+      in.normals = per_vertex_normals ? normals.data() : nullptr;
+      const glm::vec3 constant(0.3f, -0.5f, 0.8f);
+      for (int c = 0; c < 3; ++c) in.normal[c] = constant[c];
+      std::memcpy(in.eye_from_object, &eye_from_object[0][0], sizeof in.eye_from_object);
+      std::memcpy(in.clip_from_eye, &clip_from_eye[0][0], sizeof in.clip_from_eye);
+      std::memcpy(in.normal_matrix, &nt.matrix[0][0], sizeof in.normal_matrix);
+      in.rescale = nt.rescale;
+      in.normal_mode = static_cast<int>(mode);
+      std::vector<float> soa(std::size_t(10 * padded(count)));
+      KernelVertexOut out;
+      for (int c = 0; c < 4; ++c) out.clip[c] = soa.data() + c * padded(count);
+      for (int c = 0; c < 3; ++c) out.eye[c] = soa.data() + (4 + c) * padded(count);
+      for (int c = 0; c < 3; ++c) out.normal[c] = soa.data() + (7 + c) * padded(count);
+      k->transform_vertices(in, first, count, out);
+      for (int i = 0; i < count; ++i) {
+        const std::size_t v = first + std::size_t(i);
+        const float* pp = positions.data() + v * (four ? 4 : 3);
+        const glm::vec4 position(pp[0], pp[1], pp[2], four ? pp[3] : 1.0f);
+        const glm::vec4 eye = eye_from_object * position;
+        const glm::vec4 clip = clip_from_eye * eye;
+        const glm::vec3 p = eye.w != 0.0f ? glm::vec3(eye) / eye.w : glm::vec3(eye);
+        glm::vec3 n = nt.matrix * (per_vertex_normals ? glm::vec3(normals[v * 3], normals[v * 3 + 1], normals[v * 3 + 2]) : constant);
+        if (mode == NormalMode::Rescale) n *= nt.rescale;
+        if (mode == NormalMode::Normalize) {
+          const float len2 = glm::dot(n, n);
+          if (len2 > 0.0f) n /= std::sqrt(len2);
+        }
+        const std::string what = std::string(k->isa) + " variant " + std::to_string(variant) + " vertex " + std::to_string(i);
+        for (int c = 0; c < 4; ++c) EXPECT_TRUE(bits_equal(out.clip[c][i], clip[c])) << what << " clip " << c;
+        for (int c = 0; c < 3; ++c) EXPECT_TRUE(bits_equal(out.eye[c][i], p[c])) << what << " eye " << c;
+        for (int c = 0; c < 3; ++c) EXPECT_TRUE(bits_equal(out.normal[c][i], n[c])) << what << " normal " << c;
+      }
+    }
+  }
+}
+
+// Outcodes and window positions: random clip positions inside, outside and far outside the
+// clip volume (guard band included), some not finite, some with tiny or negative w; the codes
+// must be outcode()'s (0x80000000 for a non-finite one) and, for code 0, the record's window
+// position window_vertex()'s, bit for bit.
+TEST(Kernels, WindowVerticesIsOutcodeAndWindowVertexToTheBit) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  int inside = 0;
+  for (const Kernels* k : available()) {
+    for (int variant = 0; variant < 6; ++variant) {
+      DrawState st;
+      const int W = variant % 2 ? 1024 : 317, H = variant % 2 ? 768 : 251;
+      st.vx = variant == 2 ? 10.0f : 0.0f;
+      st.vy = variant == 2 ? -7.0f : 0.0f;
+      st.vw = float(W);
+      st.vh = float(H);
+      st.depth_near = variant == 3 ? 0.9f : 0.0f;
+      st.depth_far = variant == 3 ? 0.1f : 1.0f;
+      const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, W, H);
+      KernelWindowIn in;
+      for (int i = 0; i < kClipPlanes; ++i) {
+        for (int c = 0; c < 4; ++c) in.planes[i][c] = planes.p[i][c];
+        in.planes[i][4] = planes.d[i];
+      }
+      in.vx = st.vx;
+      in.vy = st.vy;
+      in.vw = st.vw;
+      in.vh = st.vh;
+      in.depth_near = st.depth_near;
+      in.depth_far = st.depth_far;
+      const int count = 37 + variant * 11, stride = 9, rstride = record_stride_for(4);
+      std::vector<float> verts(std::size_t(count * stride));
+      for (int i = 0; i < count; ++i) {
+        float* v = verts.data() + i * stride;
+        v[3] = i % 9 == 0 ? -c01(rng) : i % 13 == 0 ? 1e-30f : 0.1f + 3.0f * c01(rng);
+        const float reach = i % 5 == 0 ? 40.0f : i % 7 == 0 ? 3.0f : 1.0f;  // far out, guard band, inside
+        for (int c = 0; c < 3; ++c) v[c] = reach * u(rng) * v[3];
+        if (i % 17 == 0) v[i % 4] = i % 2 ? nan : -inf;
+        if (i % 29 == 0) v[0] = 3e38f;
+        for (int c = 4; c < stride; ++c) v[c] = c01(rng);
+      }
+      std::vector<std::uint32_t> codes(std::size_t(count), 0xdeadbeefu);
+      std::vector<float> records(std::size_t(count * rstride), -1.0f);
+      k->window_vertices(in, verts.data(), stride, count, codes.data(), records.data(), rstride);
+      for (int i = 0; i < count; ++i) {
+        const float* v = verts.data() + i * stride;
+        const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
+        const std::uint32_t want = ok ? outcode(planes, v) : 0x80000000u;
+        const std::string what = std::string(k->isa) + " variant " + std::to_string(variant) + " vertex " + std::to_string(i);
+        ASSERT_EQ(codes[std::size_t(i)], want) << what;
+        if (want != 0) continue;
+        ++inside;
+        const WindowVertex w = window_vertex(st, v), got = record_window(records.data() + i * rstride);
+        EXPECT_EQ(got.X, w.X) << what;
+        EXPECT_EQ(got.Y, w.Y) << what;
+        EXPECT_EQ(0, std::memcmp(&got.z, &w.z, sizeof w.z)) << what;
+        EXPECT_EQ(0, std::memcmp(&got.inv_w, &w.inv_w, sizeof w.inv_w)) << what;
+      }
+    }
+  }
+  EXPECT_GT(inside, 100);
 }
 
 }  // namespace

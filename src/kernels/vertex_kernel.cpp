@@ -1,0 +1,160 @@
+// The vertex stage's arithmetic for many vertices at once (compiled once per SHADE_ISA):
+// transform_vertices (object to eye and clip space, normals), one vertex per float lane, and
+// window_vertices (outcodes against the clip planes, window positions snapped to 24.8 fixed
+// point), one vertex per double lane. Bit-identical to the scalar code they replace (GLM's
+// mat4 * vec4 and mat3 * vec3 in GLM's order, clip.cpp's outcode(), setup.cpp's
+// window_vertex() in double); the tests hold them to it.
+#include "kernels/kernels.hpp"
+#include "kernels/simd.hpp"
+
+namespace shade::detail::SHADE_ISA {
+
+namespace {
+
+// base[idx[i]] for every lane.
+inline vf gather(const float* base, vi idx) {
+#if defined(__AVX512F__)
+  return reinterpret_cast<vf>(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), __mmask16(0xffff), reinterpret_cast<__m512i>(idx), base, 4));
+#elif defined(__AVX2__)
+  return reinterpret_cast<vf>(_mm256_i32gather_ps(base, reinterpret_cast<__m256i>(idx), 4));
+#else
+  vf v;
+  for (int i = 0; i < kLanes; ++i) v[i] = base[idx[i]];
+  return v;
+#endif
+}
+
+constexpr int kD = kLanes / 2;
+typedef double vd __attribute__((vector_size(kLanes * 4)));
+typedef std::int64_t vl __attribute__((vector_size(kLanes * 4)));
+typedef float vfh __attribute__((vector_size(kLanes * 2)));        // kD floats
+typedef std::int32_t vih __attribute__((vector_size(kLanes * 2)));  // kD int32
+
+// Rows of 4 floats (the clip position at the start of each vertex record) as 4 vectors.
+inline void load_clip(const float* const* rows, vfh out[4]) {
+#if defined(__AVX512F__)
+  __m256 r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[i])), _mm_loadu_ps(rows[i + 4]), 1);
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  out[0] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t0, t2, 0x44));
+  out[1] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t0, t2, 0xee));
+  out[2] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t1, t3, 0x44));
+  out[3] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t1, t3, 0xee));
+#elif defined(__AVX__)
+  __m128 r0 = _mm_loadu_ps(rows[0]), r1 = _mm_loadu_ps(rows[1]), r2 = _mm_loadu_ps(rows[2]), r3 = _mm_loadu_ps(rows[3]);
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  out[0] = reinterpret_cast<vfh>(r0);
+  out[1] = reinterpret_cast<vfh>(r1);
+  out[2] = reinterpret_cast<vfh>(r2);
+  out[3] = reinterpret_cast<vfh>(r3);
+#else
+  for (int c = 0; c < 4; ++c)
+    for (int j = 0; j < kD; ++j) out[c][j] = rows[j][c];
+#endif
+}
+
+// setup.cpp's snap(): round to nearest (even) 1/256 pixel, NaN to 0, clamped to +-2^29.
+// Clamping first and then rounding gives the same integers; below 2^51 in magnitude, adding
+// and subtracting 1.5 * 2^52 rounds to the nearest integer, ties to even, as nearbyint does.
+inline vih snap(vd window) {
+  vd s = window * double(1 << 8);
+  s = s == s ? s : vd{};
+  const double limit = double(1 << 29);
+  s = s < -limit ? vd{} - limit : s;
+  s = s > limit ? vd{} + limit : s;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+  s = (s + kRound) - kRound;
+  return __builtin_convertvector(s, vih);
+}
+
+}  // namespace
+
+void transform_vertices(const KernelVertexIn& in, std::size_t first, int count, const KernelVertexOut& out) {
+  const float* m = in.eye_from_object;
+  const float* p = in.clip_from_eye;
+  const float* nm = in.normal_matrix;
+  const int ps = in.position_size;
+  for (int j = 0; j < count; j += kLanes) {
+    // Lanes past `count` repeat the last vertex (their results are padding).
+    vi lane = lane_index_i() + j;
+    lane = select_i(lane < count, lane, splat_i(count - 1));
+    const float* pos = in.positions + first * std::size_t(ps);
+    const vf x = gather(pos, lane * ps), y = gather(pos + 1, lane * ps), z = gather(pos + 2, lane * ps);
+    const vf w = ps == 4 ? gather(pos + 3, lane * ps) : splat(1.0f);
+    // GLM's mat4 * vec4: (m0 x + m1 y) + (m2 z + m3 w), column by column.
+    vf eye[4], clip[4];
+    for (int r = 0; r < 4; ++r) eye[r] = (m[r] * x + m[4 + r] * y) + (m[8 + r] * z + m[12 + r] * w);
+    for (int r = 0; r < 4; ++r)
+      clip[r] = (p[r] * eye[0] + p[4 + r] * eye[1]) + (p[8 + r] * eye[2] + p[12 + r] * eye[3]);
+    for (int r = 0; r < 4; ++r) store(out.clip[r] + j, clip[r]);
+    // The eye position divided by w (where w is not 0).
+    const vi has_w = eye[3] != 0.0f;
+    const vf ew = select(has_w, eye[3], splat(1.0f));
+    for (int r = 0; r < 3; ++r) store(out.eye[r] + j, select(has_w, eye[r] / ew, eye[r]));
+    // Normals: GLM's mat3 * vec3, then the normal mode (vertex.cpp's transform_normal()).
+    vf n[3];
+    if (in.normals) {
+      const float* nb = in.normals + first * 3;
+      n[0] = gather(nb, lane * 3);
+      n[1] = gather(nb + 1, lane * 3);
+      n[2] = gather(nb + 2, lane * 3);
+    } else {
+      for (int c = 0; c < 3; ++c) n[c] = splat(in.normal[c]);
+    }
+    vf e[3];
+    for (int r = 0; r < 3; ++r) e[r] = nm[r] * n[0] + nm[3 + r] * n[1] + nm[6 + r] * n[2];
+    if (in.normal_mode == 2) {  // Rescale
+      for (int r = 0; r < 3; ++r) e[r] *= in.rescale;
+    } else if (in.normal_mode == 1) {  // Normalize
+      const vf len2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+      const vi positive = len2 > 0.0f;
+      const vf len = sqrt(select(positive, len2, splat(1.0f)));
+      for (int r = 0; r < 3; ++r) e[r] = select(positive, e[r] / len, e[r]);
+    }
+    for (int r = 0; r < 3; ++r) store(out.normal[r] + j, e[r]);
+  }
+}
+
+void window_vertices(const KernelWindowIn& in, const float* vertices, int stride, int count, std::uint32_t* codes,
+                     float* records, int record_stride) {
+  const double vx = in.vx, vy = in.vy, vw = in.vw, vh = in.vh;
+  const double n = in.depth_near, f = in.depth_far;
+  for (int j = 0; j < count; j += kD) {
+    const float* rows[kD];
+    for (int i = 0; i < kD; ++i) rows[i] = vertices + std::size_t(j + i < count ? j + i : count - 1) * std::size_t(stride);
+    vfh c[4];
+    load_clip(rows, c);
+    // Finite: no component with an all-ones exponent.
+    vih finite = vih{} == 0;
+    for (int k = 0; k < 4; ++k) finite &= (reinterpret_cast<vih>(c[k]) & 0x7f800000) != 0x7f800000;
+    // clip.cpp's outcode(): bit i when !(p.x x + p.y y + p.z z + p.w w + d >= 0), left to right.
+    vih code = vih{};
+    for (int i = 0; i < 7; ++i) {
+      const float* pl = in.planes[i];
+      const vfh dist = pl[0] * c[0] + pl[1] * c[1] + pl[2] * c[2] + pl[3] * c[3] + pl[4];
+      code |= (dist >= 0.0f) ? vih{} : vih{} + (1 << i);
+    }
+    code = finite ? code : vih{} + std::int32_t(0x80000000u);
+    // setup.cpp's window_of() and snap(), in double.
+    const vd inv_w = 1.0 / __builtin_convertvector(c[3], vd);
+    const vd x = ((__builtin_convertvector(c[0], vd) * inv_w + 1.0) * 0.5) * vw + vx;
+    const vd y = ((__builtin_convertvector(c[1], vd) * inv_w + 1.0) * 0.5) * vh + vy;
+    const vd z = (__builtin_convertvector(c[2], vd) * inv_w * (f - n) + (n + f)) * 0.5;
+    const vih X = snap(x), Y = snap(y);
+    const vfh zf = __builtin_convertvector(z, vfh), wf = __builtin_convertvector(inv_w, vfh);
+    const int m = count - j < kD ? count - j : kD;
+    for (int i = 0; i < m; ++i) {
+      codes[j + i] = std::uint32_t(code[i]);
+      if (code[i] != 0) continue;  // no record: its triangles are clipped
+      float* rec = records + std::size_t(j + i) * std::size_t(record_stride);
+      const std::int32_t xy[2] = {X[i], Y[i]};
+      std::memcpy(rec, xy, sizeof xy);
+      rec[2] = zf[i];
+      rec[3] = wf[i];
+    }
+  }
+}
+
+}  // namespace shade::detail::SHADE_ISA
