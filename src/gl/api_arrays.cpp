@@ -151,10 +151,22 @@ bool draw_direct(Context& c, GLenum mode, GLsizei count, GLint first, GLenum ind
   if (indices != nullptr) {
     lo = ~std::uint64_t(0);
     hi = 0;
-    for (GLsizei k = 0; k < count; ++k) {
-      const std::uint64_t i = read_index(index_type, indices, k);
-      lo = std::min(lo, i);
-      hi = std::max(hi, i);
+    if (index_type == GL_UNSIGNED_INT && reinterpret_cast<std::uintptr_t>(indices) % alignof(GLuint) == 0) {
+      // The common case in a loop the compiler vectorizes (millions of indices a frame).
+      const GLuint* p = static_cast<const GLuint*>(indices);
+      GLuint l = ~GLuint(0), h = 0;
+      for (GLsizei k = 0; k < count; ++k) {
+        l = std::min(l, p[k]);
+        h = std::max(h, p[k]);
+      }
+      lo = l;
+      hi = h;
+    } else {
+      for (GLsizei k = 0; k < count; ++k) {
+        const std::uint64_t i = read_index(index_type, indices, k);
+        lo = std::min(lo, i);
+        hi = std::max(hi, i);
+      }
     }
   }
   const std::uint64_t n = hi - lo + 1;
@@ -165,11 +177,16 @@ bool draw_direct(Context& c, GLenum mode, GLsizei count, GLint first, GLenum ind
   // GL_UNSIGNED_INT triangle list starting at vertex 0 is its own index list.
   shade::DrawCall call = draw_state(c);
   c.scratch_indices.clear();
-  call.primitive = assemble(mode, std::uint32_t(count), c.scratch_indices);
-  if (c.scratch_indices.empty()) return true;
-  if (mode == GL_TRIANGLES && index_type == GL_UNSIGNED_INT && indices != nullptr && lo == 0) {
-    call.indices = {static_cast<const std::uint32_t*>(indices), c.scratch_indices.size()};
+  if (mode == GL_TRIANGLES && index_type == GL_UNSIGNED_INT && indices != nullptr && lo == 0 &&
+      reinterpret_cast<std::uintptr_t>(indices) % alignof(std::uint32_t) == 0) {
+    // Whole triangles of the element list, which is their index list as it stands.
+    const std::size_t whole = std::size_t(count) / 3 * 3;
+    if (whole == 0) return true;
+    call.primitive = shade::Primitive::Triangles;
+    call.indices = {static_cast<const std::uint32_t*>(indices), whole};
   } else {
+    call.primitive = assemble(mode, std::uint32_t(count), c.scratch_indices);
+    if (c.scratch_indices.empty()) return true;
     for (std::uint32_t& k : c.scratch_indices)
       k = std::uint32_t((indices ? read_index(index_type, indices, GLsizei(k)) : std::uint64_t(first) + k) - lo);
     call.indices = c.scratch_indices;

@@ -64,7 +64,22 @@ std::uint32_t byte_mask(const std::array<bool, 4>& m) {
   return mask;
 }
 
-Status validate_call(const Framebuffer& fb, const DrawCall& c) {
+// The error for an index out of range, or success (the first offending index is named).
+Status check_indices(const DrawCall& c, std::size_t n) {
+  // The largest index first (a loop the compiler vectorizes); the offending one only on error.
+  std::uint32_t largest = 0;
+  for (const std::uint32_t i : c.indices) largest = std::max(largest, i);
+  if (!c.indices.empty() && largest >= n) {
+    for (std::size_t i = 0; i < c.indices.size(); ++i)
+      if (c.indices[i] >= n)
+        return Status::error("draw: index " + std::to_string(c.indices[i]) + " at position " +
+                             std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
+  }
+  return Status::success();
+}
+
+// `indices`: check the index list too (a draw binned in parallel checks its indices there).
+Status validate_call(const Framebuffer& fb, const DrawCall& c, bool indices) {
   if (fb.width() <= 0) return Status::error("draw: the framebuffer is empty");
   if (!c.positions.empty() && !c.positions3.empty())
     return Status::error("draw: give positions or positions3, not both");
@@ -84,15 +99,8 @@ Status validate_call(const Framebuffer& fb, const DrawCall& c) {
   if (count % per != 0)
     return Status::error("draw: " + std::to_string(count) + " vertices do not make whole " +
                          (per == 3 ? "triangles" : "lines"));
-  // The largest index first (a loop the compiler vectorizes); the offending one only on error.
-  std::uint32_t largest = 0;
-  for (const std::uint32_t i : c.indices) largest = std::max(largest, i);
-  if (!c.indices.empty() && largest >= n) {
-    for (std::size_t i = 0; i < c.indices.size(); ++i)
-      if (c.indices[i] >= n)
-        return Status::error("draw: index " + std::to_string(c.indices[i]) + " at position " +
-                             std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
-  }
+  if (indices)
+    if (Status s = check_indices(c, n); !s) return s;
   if (!finite(c.eye_from_object)) return Status::error("draw: eye_from_object has a NaN or infinite entry");
   if (!finite(c.clip_from_eye)) return Status::error("draw: clip_from_eye has a NaN or infinite entry");
   if (c.viewport.width < 0 || c.viewport.height < 0)
@@ -259,7 +267,14 @@ struct Renderer::Impl {
 };
 
 Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
-  if (Status s = validate_call(fb, c); !s) return s;
+  // A large indexed triangle draw on the tiled back end checks its indices while it is binned
+  // in parallel (millions of indices: one pass over them less on the calling thread) and is
+  // dropped whole when one is out of range, with the same error.
+  const std::size_t vertex_count = c.positions.empty() ? c.positions3.size() : c.positions.size();
+  const std::size_t element_count = c.indices.empty() ? vertex_count : c.indices.size();
+  const bool parallel_binning = backend != Backend::Reference && c.primitive == Primitive::Triangles &&
+                                kTasksPerWorker * pool.size() > 1 && element_count / 3 >= kParallelSetupTriangles;
+  if (Status s = validate_call(fb, c, !(parallel_binning && !c.indices.empty())); !s) return s;
   bind(fb);
   {
     std::size_t used = arena.bytes_used();
@@ -432,7 +447,8 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   }
   // Triangles [first, last) into `out` (tiled) or the reference order, with their own arena,
   // clip scratch and counters.
-  auto setup_range = [&](std::size_t first, std::size_t last, FrameArena& a, RenderStats& counts, TileBins* out) {
+  auto setup_range = [&](std::size_t first, std::size_t last, FrameArena& a, RenderStats& counts, TileBins* out,
+                         bool& out_of_range) {
     float local_scratch[3 * kMaxClipVertices * (4 + kMaxVaryings)];
     float* cpoly = local_scratch;
     float* cscratch = local_scratch + kMaxClipVertices * stride;
@@ -456,6 +472,10 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       }
       const std::size_t p = 3 * t;
       const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
+      if (parallel_binning && (i0 >= n || i1 >= n || i2 >= n)) {
+        out_of_range = true;
+        continue;
+      }
       const std::uint32_t o0 = codes[i0], o1 = codes[i1], o2 = codes[i2];
       if ((o0 | o1 | o2) & kNonFinite) {
         ++counts.triangles_dropped;
@@ -493,19 +513,29 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   const std::size_t triangles = count / 3;
   const int tasks = kTasksPerWorker * pool.size();
   merge_tasks();  // what is binned now goes after the last draw's entries
-  if (!tiled || tasks == 1 || triangles < kParallelSetupTriangles) {
-    setup_range(0, triangles, arena, stats, tiled ? &bins : nullptr);
+  if (!parallel_binning) {
+    bool unused = false;
+    setup_range(0, triangles, arena, stats, tiled ? &bins : nullptr, unused);
     return Status::success();
   }
   std::vector<RenderStats> task_stats(static_cast<std::size_t>(tasks));
+  std::vector<char> task_out_of_range(static_cast<std::size_t>(tasks), 0);
   pool.parallel_for(tasks, [&](int task, int worker) {
     const std::size_t first = triangles * std::size_t(task) / std::size_t(tasks);
     const std::size_t last = triangles * std::size_t(task + 1) / std::size_t(tasks);
     // Counted on the task's own stack: neighbouring tasks' counters share a cache line.
     RenderStats counts;
-    setup_range(first, last, arena_of(worker), counts, &task_bins[std::size_t(task)]);
+    bool out_of_range = false;
+    setup_range(first, last, arena_of(worker), counts, &task_bins[std::size_t(task)], out_of_range);
     task_stats[std::size_t(task)] = counts;
+    task_out_of_range[std::size_t(task)] = out_of_range;
   });
+  if (std::find(task_out_of_range.begin(), task_out_of_range.end(), 1) != task_out_of_range.end()) {
+    // Drop the whole draw, as validate_call() would have before drawing any of it.
+    for (TileBins& local : task_bins) local.clear();
+    stats.triangles_in -= triangles;
+    return check_indices(c, n);
+  }
   tasks_pending = true;
   for (const RenderStats& t : task_stats) {
     stats.triangles_drawn += t.triangles_drawn;

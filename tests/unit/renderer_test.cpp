@@ -26,6 +26,35 @@ struct Quad {
   }
 };
 
+// A draw large enough to be binned in parallel checks its indices there: one out of range near
+// the end still fails the whole draw with the same message, draws nothing and counts nothing.
+TEST(Renderer, RejectsALargeDrawWithAnIndexOutOfRangeWhole) {
+  for (int threads : {1, 2, 3}) {
+    auto fb = Framebuffer::create(16, 16);
+    auto r = Renderer::create({threads});
+    ASSERT_TRUE(r);
+    Quad q;
+    std::vector<std::uint32_t> many;
+    for (int t = 0; t < 6000; ++t) many.insert(many.end(), {0, 1, 2});
+    many[17000] = 77;
+    DrawCall c = q.call();
+    c.indices = many;
+    r->clear(*fb, glm::vec4(0, 0, 0, 1), 1.0f);
+    const Status s = r->draw(*fb, c);
+    EXPECT_FALSE(s) << threads;
+    EXPECT_NE(s.message().find("index 77 at position 17000"), std::string::npos) << s.message();
+    r->finish();
+    EXPECT_EQ(r->stats().triangles_in, 0u) << threads;
+    EXPECT_EQ(fb->pixel(8, 8), (std::array<std::uint8_t, 4>{0, 0, 0, 255})) << threads << ": the bad draw drew";
+    // The renderer goes on: the same draw with the index mended lands.
+    many[17000] = 2;
+    c.indices = many;
+    EXPECT_TRUE(r->draw(*fb, c));
+    r->finish();
+    EXPECT_EQ(fb->pixel(8, 8), (std::array<std::uint8_t, 4>{255, 255, 255, 255})) << threads;
+  }
+}
+
 TEST(Renderer, RejectsBadDrawsWithAMessageNamingTheProblem) {
   auto fb = Framebuffer::create(8, 8);
   auto r = Renderer::create({1});
