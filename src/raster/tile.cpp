@@ -230,7 +230,10 @@ void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, c
           for (int j = 0; j < 3; ++j) indices[3 * m + std::size_t(j)] = bin[i + m].v[j];
           ++m;
         }
-        batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), s.arena, s.setups.data() + id));
+        const bool kept = !st.use_kernel || st.raster.mode == kRasterDeferred;
+        if (!kept) s.batch_arena.reset();
+        batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), kept ? s.arena : s.batch_arena,
+                                                      s.setups.data() + id));
         if (i < batch_end) {
           p = s.setups[id];
         } else {

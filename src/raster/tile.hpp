@@ -24,6 +24,10 @@ struct TileScratch {
   alignas(64) float out[4][kBatch];
   std::int32_t pixel_x[kBatch], pixel_y[kBatch];
   FrameArena arena{std::size_t{256} << 10};     // setups made in this tile
+  // Setups of one batch whose triangles are done with once drawn (all but deferred Phong's,
+  // whose winners are lit at the end of the tile): reused batch after batch, so they stay in
+  // the L1 cache instead of streaming a dense tile's megabytes of setups through memory.
+  FrameArena batch_arena{std::size_t{16} << 10};
   std::vector<const TriangleSetup*> setups;      // the setup of each bin entry (deferred Phong)
   std::vector<const std::vector<BinEntry>*> parts;  // the renderer's list of a tile's bin parts
 };
