@@ -116,6 +116,22 @@ struct Block {
   alignas(64) float out[4][kBlock];
 };
 
+// What the transform kernel reads of a draw.
+KernelVertexIn vertex_in(const DrawCall& call, const NormalTransform& nt) {
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec4) == 4 * sizeof(float));
+  KernelVertexIn vin;
+  vin.positions = call.positions.empty() ? &call.positions3.data()->x : &call.positions.data()->x;
+  vin.position_size = call.positions.empty() ? 3 : 4;
+  vin.normals = call.normals.empty() ? nullptr : &call.normals.data()->x;
+  for (int c = 0; c < 3; ++c) vin.normal[c] = call.normal[c];
+  std::memcpy(vin.eye_from_object, &call.eye_from_object[0][0], sizeof vin.eye_from_object);
+  std::memcpy(vin.clip_from_eye, &call.clip_from_eye[0][0], sizeof vin.clip_from_eye);
+  std::memcpy(vin.normal_matrix, &nt.matrix[0][0], sizeof vin.normal_matrix);
+  vin.rescale = nt.rescale;
+  vin.normal_mode = static_cast<int>(call.normal_mode);
+  return vin;
+}
+
 }  // namespace
 
 void process_vertices(const DrawCall& call, const LightingSetup& lighting,
@@ -128,7 +144,28 @@ void process_vertices(const DrawCall& call, const LightingSetup& lighting,
   const SurfaceMaterial draw_front = surface_of(call.front_material);
   const SurfaceMaterial draw_back = surface_of(call.back_material);
   const bool vertex_lighting = call.lighting && layout.eye < 0;
+  const Kernels& kern = kernels();
   if (!vertex_lighting) {
+    if (call.lighting && layout.eye >= 0 && layout.front_material < 0 && layout.color < 0) {
+      // Phong with the draw's materials: positions and normals through the transform kernel.
+      const KernelVertexIn vin = vertex_in(call, nt);
+      Block b;
+      for (std::size_t done = 0; done < count; done += kBlock) {
+        const int m = int(std::min<std::size_t>(kBlock, count - done));
+        kern.transform_vertices(vin, first + done, m, KernelVertexOut{{b.clip[0], b.clip[1], b.clip[2], b.clip[3]},
+                                                                     {b.p[0], b.p[1], b.p[2]},
+                                                                     {b.n[0], b.n[1], b.n[2]}});
+        for (int k = 0; k < m; ++k) {
+          float* o = out + (done + std::size_t(k)) * stride;
+          for (int c = 0; c < 4; ++c) o[c] = b.clip[c][k];
+          for (int c = 0; c < 3; ++c) {
+            o[4 + layout.eye + c] = b.p[c][k];
+            o[4 + layout.normal + c] = b.n[c][k];
+          }
+        }
+      }
+      return;
+    }
     process_vertices_scalar(call, lighting, layout, nt, first, count, out);
     return;
   }
@@ -146,19 +183,8 @@ void process_vertices(const DrawCall& call, const LightingSetup& lighting,
     klp = many.data();
   }
   const KernelLighting kernel_setup = kernel_lighting(lighting, klp);
-  const Kernels& kern = kernels();
   // Positions and normals through the transform kernel (GLM's arithmetic, lane by lane).
-  static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec4) == 4 * sizeof(float));
-  KernelVertexIn vin;
-  vin.positions = call.positions.empty() ? &call.positions3.data()->x : &call.positions.data()->x;
-  vin.position_size = call.positions.empty() ? 3 : 4;
-  vin.normals = call.normals.empty() ? nullptr : &call.normals.data()->x;
-  for (int c = 0; c < 3; ++c) vin.normal[c] = call.normal[c];
-  std::memcpy(vin.eye_from_object, &call.eye_from_object[0][0], sizeof vin.eye_from_object);
-  std::memcpy(vin.clip_from_eye, &call.clip_from_eye[0][0], sizeof vin.clip_from_eye);
-  std::memcpy(vin.normal_matrix, &nt.matrix[0][0], sizeof vin.normal_matrix);
-  vin.rescale = nt.rescale;
-  vin.normal_mode = static_cast<int>(call.normal_mode);
+  const KernelVertexIn vin = vertex_in(call, nt);
   Block b;
   for (std::size_t done = 0; done < count; done += kBlock) {
     const int m = int(std::min<std::size_t>(kBlock, count - done));
