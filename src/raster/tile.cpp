@@ -21,23 +21,30 @@ public:
   // Pixels come in runs of one winner along a row: a run's position and normal are
   // interpolated four pixels at a time.
   void resolve() {
+    typedef std::int32_t v4i __attribute__((vector_size(16)));
     for (int y = 0; y < tile_.height; ++y) {
-      std::int32_t* row = s_.winners + y * kTileSize;
+      const std::int32_t* row = s_.winners + y * kTileSize;
       for (int x = 0; x < tile_.width;) {
         const std::int32_t w = row[x];
         if (w == 0) {
+          // Pixels no deferred triangle won, four at a time.
           ++x;
+          for (; x + 4 <= tile_.width; x += 4) {
+            v4i q;
+            std::memcpy(&q, row + x, sizeof q);
+            if ((q[0] | q[1] | q[2] | q[3]) != 0) break;
+          }
           continue;
         }
         int end = x + 1;
         while (end < tile_.width && row[end] == w) ++end;
-        const TriangleSetup& t = *s_.setups[std::size_t(w - 1)];
-        std::fill(row + x, row + end, 0);
-        add_run(t, tile_.x + x, tile_.x + end, tile_.y + y);
+        add_run(*s_.setups[std::size_t(w - 1)], tile_.x + x, tile_.x + end, tile_.y + y);
         x = end;
       }
     }
     flush();
+    // The winners are forgotten: every row at once.
+    std::memset(s_.winners, 0, sizeof(std::int32_t) * std::size_t(kTileSize) * std::size_t(tile_.height));
   }
 
 private:
