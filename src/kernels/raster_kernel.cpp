@@ -193,14 +193,14 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
   // when they fit (|c| < 2^30, |a|, |b| < 2^14, pixel coordinates below 2^14: every sum stays
   // below 2^31), without the edge analysis and block choice of larger triangles. The same
   // integers as the reduced edge equations stepped below, so the same coverage.
+  bool fits = true;
+  for (int k = 0; k < 3; ++k)
+    fits &= t.c[k] < (std::int64_t(1) << 30) && t.c[k] > -(std::int64_t(1) << 30) && t.a[k] < (1 << 14) &&
+            t.a[k] > -(1 << 14) && t.b[k] < (1 << 14) && t.b[k] > -(1 << 14);
   {
     constexpr int TW = 4, TH = kLanes / TW;
     const std::int32_t tile_x1 = tile.x + tile.width;
     if (sp.rx1 - sp.rx0 <= TW && sp.ry1 - sp.ry0 <= TH && tile.width >= TW) {
-      bool fits = true;
-      for (int k = 0; k < 3; ++k)
-        fits &= t.c[k] < (std::int64_t(1) << 30) && t.c[k] > -(std::int64_t(1) << 30) && t.a[k] < (1 << 14) &&
-                t.a[k] > -(1 << 14) && t.b[k] < (1 << 14) && t.b[k] > -(1 << 14);
       if (fits) {
         const std::int32_t bx = sp.rx0 + TW > tile_x1 ? tile_x1 - TW : sp.rx0;
         const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
@@ -212,9 +212,19 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
     }
   }
 
-  // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped.
+  // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped. A
+  // triangle whose edge coefficients fit as above keeps all three, in int32 from the start
+  // (its edge values at any pixel of the framebuffer fit), without the int64 analysis.
   ActiveEdges ed;
-  for (int k = 0; k < 3; ++k) {
+  if (fits) {
+    ed.count = 3;
+    for (int k = 0; k < 3; ++k) {
+      ed.a[k] = t.a[k];
+      ed.b[k] = t.b[k];
+      ed.e0[k] = std::int32_t(t.c[k]) + t.a[k] * sp.rx0 + t.b[k] * sp.ry0;
+    }
+  }
+  for (int k = 0; k < 3 && !fits; ++k) {
     const std::int64_t a = t.a[k], b = t.b[k];
     const std::int64_t e0 = t.c[k] + a * sp.rx0 + b * sp.ry0;
     const std::int64_t w = sp.rx1 - 1 - sp.rx0, h = sp.ry1 - 1 - sp.ry0;
