@@ -4,7 +4,12 @@
 
 #include "core/large_alloc.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -142,15 +147,38 @@ ClearValues clear_values(std::optional<glm::vec4> color, std::optional<float> de
   return c;
 }
 
-void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c) {
+namespace {
+
+// Writes `value` to n 32-bit words from p with non-temporal stores; false (nothing written)
+// when p is not 16-byte aligned or n is not a multiple of 4.
+bool stream_fill(void* p, std::uint32_t value, int n) {
+#if defined(__SSE2__)
+  if (reinterpret_cast<std::uintptr_t>(p) % 16 != 0 || n % 4 != 0) return false;
+  const __m128i v = _mm_set1_epi32(static_cast<int>(value));
+  auto* q = static_cast<__m128i*>(p);
+  for (int i = 0; i < n / 4; ++i) _mm_stream_si128(q + i, v);
+  return true;
+#else
+  (void)p;
+  (void)value;
+  (void)n;
+  return false;
+#endif
+}
+
+}  // namespace
+
+void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c, bool streaming) {
   if (r.width <= 0 || r.height <= 0) return;
   const bool all = c.mask[0] && c.mask[1] && c.mask[2] && c.mask[3];
-  std::uint32_t packed;
+  std::uint32_t packed, depth_bits;
   std::memcpy(&packed, c.rgba, 4);
+  std::memcpy(&depth_bits, &c.depth_value, 4);
   for (int y = r.y; y < r.y + r.height; ++y) {
     if (c.color) {
       std::uint8_t* p = v.color_row(y) + 4 * std::ptrdiff_t(r.x);
-      if (all) {
+      if (streaming && all && stream_fill(p, packed, r.width)) {
+      } else if (all) {
         for (int x = 0; x < r.width; ++x) std::memcpy(p + 4 * x, &packed, 4);
       } else {
         for (int x = 0; x < r.width; ++x)
@@ -158,8 +186,13 @@ void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c) {
             if (c.mask[std::size_t(k)]) p[4 * x + k] = c.rgba[k];
       }
     }
-    if (c.depth) std::fill_n(v.depth_row(y) + r.x, r.width, c.depth_value);
+    if (c.depth && !(streaming && stream_fill(v.depth_row(y) + r.x, depth_bits, r.width)))
+      std::fill_n(v.depth_row(y) + r.x, r.width, c.depth_value);
   }
+#if defined(__SSE2__)
+  // Non-temporal stores are weakly ordered: done before another thread may read the pixels.
+  if (streaming) _mm_sfence();
+#endif
 }
 
 }  // namespace detail

@@ -31,7 +31,9 @@ struct ClearValues {
 };
 ClearValues clear_values(std::optional<glm::vec4> color, std::optional<float> depth, std::array<bool, 4> mask);
 // Clears `r` (inside the view) with `c`.
-void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c);
+// `streaming`: nothing reads the rectangle soon (a tile with nothing to draw), so full rows go
+// past the caches (non-temporal stores, where the CPU has them and the rows are aligned).
+void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c, bool streaming = false);
 // `area` (null: all) intersected with the view's bounds.
 Rect clip_to_view(const std::optional<Rect>& area, int width, int height);
 

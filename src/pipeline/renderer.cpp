@@ -227,7 +227,10 @@ struct Renderer::Impl {
           const int x0 = std::max(r.x, clear_area.x), y0 = std::max(r.y, clear_area.y);
           const int x1 = std::min(r.x + r.width, clear_area.x + clear_area.width);
           const int y1 = std::min(r.y + r.height, clear_area.y + clear_area.height);
-          if (x0 < x1 && y0 < y1) clear_rect(fb, Rect{x0, y0, x1 - x0, y1 - y0}, clear_queued);
+          // A tile with nothing to draw is not read again this frame: its clear streams past
+          // the caches.
+          if (x0 < x1 && y0 < y1)
+            clear_rect(fb, Rect{x0, y0, x1 - x0, y1 - y0}, clear_queued, tile_size[std::size_t(tile)] == 0);
         }
         if (tile_size[std::size_t(tile)] == 0) return;
         TileScratch& scratch = *tile_scratch[std::size_t(worker)];
