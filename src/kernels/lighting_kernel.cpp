@@ -23,8 +23,15 @@ inline vf inv_length(vf len2) {
 inline vf inverse(vf x) { return any(~(x <= kFloatMax)) ? 1.0f / x : rcp(x); }
 }  // namespace
 
+// A whole exponent in [0, 128] (GL's range for shininess and spot exponents) as an int, else -1:
+// such powers go by squaring (pow_int).
+inline int whole_exponent(float e) {
+  return e >= 0.0f && e <= 128.0f && float(int(e)) == e ? int(e) : -1;
+}
+
 void light_points(const KernelLighting& L, const KernelSurface& S, int count, const KernelOutput& O) {
   const int stride = S.material_stride;
+  const int shininess_int = stride == 0 ? whole_exponent(*S.material[13]) : -1;
   for (int j = 0; j < count; j += kLanes) {
     const vf px = load(S.position[0] + j), py = load(S.position[1] + j), pz = load(S.position[2] + j);
     vf nx = load(S.normal[0] + j), ny = load(S.normal[1] + j), nz = load(S.normal[2] + j);
@@ -72,7 +79,11 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
         }
         factor = splat(1.0f);
         if (l.attenuated) factor = inverse(max(l.k0 + l.k1 * d + l.k2 * d2, splat(1e-30f)));
-        if (l.spot) factor *= select(in_cone, pow(max(t, splat(0.0f)), splat(l.spot_exponent)), splat(0.0f));
+        if (l.spot) {
+          const vf base = max(t, splat(0.0f));
+          const int e = whole_exponent(l.spot_exponent);
+          factor *= select(in_cone, e >= 0 ? pow_int(base, e) : pow(base, splat(l.spot_exponent)), splat(0.0f));
+        }
       } else {
         if (l.directional_spot == 0.0f) continue;  // outside a directional spot's cone everywhere
         lx = splat(l.position[0]);
@@ -99,7 +110,11 @@ void light_points(const KernelLighting& L, const KernelSurface& S, int count, co
       }
       const vf ndh = max(dot3(nx, ny, nz, hx, hy, hz), splat(0.0f));
       // No highlight where n.l <= 0 (the f_i gate): skip the power when no lane is lit.
-      const vf spec = any(lit) ? select(lit, pow(ndh, shininess), splat(0.0f)) * factor : splat(0.0f);
+      vf spec = splat(0.0f);
+      if (any(lit)) {
+        const vf power = shininess_int >= 0 ? pow_int(ndh, shininess_int) : pow(ndh, shininess);
+        spec = select(lit, power, splat(0.0f)) * factor;
+      }
       pr += factor * (m[0] * l.ambient[0] + diffuse * (m[3] * l.diffuse[0]));
       pg += factor * (m[1] * l.ambient[1] + diffuse * (m[4] * l.diffuse[1]));
       pb += factor * (m[2] * l.ambient[2] + diffuse * (m[5] * l.diffuse[2]));

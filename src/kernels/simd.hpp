@@ -250,6 +250,18 @@ inline vf exp2(vf y) {
   return p * reinterpret_cast<vf>(e);
 }
 
+// x^e for x >= 0 and a whole exponent e >= 0 the same for every lane, by squaring (as many
+// multiplies as e has bits, and its set bits: a few ulp from the correctly rounded power, and
+// several times cheaper than exp2(e log2 x)). 0^0 = 1, 0^e = 0.
+inline vf pow_int(vf x, int e) {
+  vf r = splat(1.0f);
+  for (vf b = x; e != 0; e >>= 1) {
+    if (e & 1) r *= b;
+    if (e > 1) b *= b;
+  }
+  return r;
+}
+
 // x^e for x >= 0, e >= 0, with 0^0 = 1 and 0^e = 0 (as the scalar std::pow).
 inline vf pow(vf x, vf e) {
   const vf r = exp2(e * log2(max(x, splat(1e-30f))));

@@ -44,7 +44,7 @@ TEST(Kernels, BaselineIsAlwaysBuiltAndChosenTableRuns) {
 }
 
 // Random lights of every kind (directional, positional, spot, attenuated, directional spot).
-std::vector<Light> random_lights(std::mt19937& rng, int count) {
+std::vector<Light> random_lights(std::mt19937& rng, int count, bool whole_exponents = false) {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
   std::vector<Light> lights;
   for (int i = 0; i < count; ++i) {
@@ -58,6 +58,7 @@ std::vector<Light> random_lights(std::mt19937& rng, int count) {
       l.spot_direction = {u(rng), u(rng), -1.0f};
       l.spot_cutoff = 20.0f + 60.0f * c01(rng);
       l.spot_exponent = 30.0f * c01(rng);
+      if (whole_exponents) l.spot_exponent = std::round(l.spot_exponent);
     }
     if (kind == 3) {
       l.constant_attenuation = 0.5f;
@@ -73,9 +74,12 @@ TEST(Kernels, LightPointsMatchesTheScalarEquation) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
   for (const Kernels* k : available()) {
-    for (int variant = 0; variant < 8; ++variant) {
-      const bool local_viewer = variant & 1, separate = variant & 2, back = variant & 4;
-      const std::vector<Light> lights = random_lights(rng, 1 + variant);
+    // Variants 8 to 15: one material for all points with a whole shininess, and whole spot
+    // exponents (the kernel raises to those powers by squaring).
+    for (int variant = 0; variant < 16; ++variant) {
+      const bool local_viewer = variant & 1, separate = variant & 2, back = variant & 4, uniform = variant >= 8;
+      const std::vector<Light> lights = random_lights(rng, 1 + variant % 8, uniform);
+      constexpr float kWholeShininess[8] = {0, 1, 7, 40, 128, 3, 64, 100};
       std::vector<EyeLight> eye;
       for (const Light& l : lights) eye.push_back(prepare_light(l, local_viewer));
       LightingSetup setup;
@@ -100,6 +104,8 @@ TEST(Kernels, LightPointsMatchesTheScalarEquation) {
         m.emission = {0.1f * c01(rng), 0.0f, 0.0f};
         m.alpha = c01(rng);
         m.shininess = i % 5 == 0 ? 0.0f : 128.0f * c01(rng);
+        if (uniform) m = mats[0];  // the first point's material, with a whole shininess
+        if (uniform && i == 0) m.shininess = kWholeShininess[variant % 8];
         for (int c = 0; c < 3; ++c) {
           column(c)[i] = pos[std::size_t(i)][c];
           column(3 + c)[i] = nrm[std::size_t(i)][c];
@@ -114,7 +120,7 @@ TEST(Kernels, LightPointsMatchesTheScalarEquation) {
         s.normal[c] = column(3 + c);
       }
       for (int c = 0; c < kMaterialFloats; ++c) s.material[c] = column(6 + c);
-      s.material_stride = 1;
+      s.material_stride = uniform ? 0 : 1;
       s.normal_sign = back ? -1.0f : 1.0f;
       s.normalize_normals = 1;
       const int out0 = 6 + kMaterialFloats;
