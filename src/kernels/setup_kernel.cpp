@@ -120,7 +120,24 @@ bool setup_lanes(const DrawState& st, const std::uint32_t* indices, std::size_t 
   const vd area2 = sel(ccw, area, -area);
   const vd inv_area = 1.0 / area2;
 
-  alignas(64) double c[3][kD], a[3][kD], b[3][kD], owns[3][kD];
+  // Results are converted a vector at a time into small arrays, from which each triangle's
+  // setup is copied (converting lane by lane would cost a few instructions a field).
+  typedef std::int32_t vih __attribute__((vector_size(kLanes * 2)));  // kD int32
+  typedef float vfh __attribute__((vector_size(kLanes * 2)));         // kD floats
+  auto put_i = [](std::int32_t* to, vd v) {
+    const vih w = __builtin_convertvector(v, vih);
+    std::memcpy(to, &w, sizeof w);
+  };
+  auto put_f = [](float* to, vd v) {
+    const vfh w = __builtin_convertvector(v, vfh);
+    std::memcpy(to, &w, sizeof w);
+  };
+  alignas(64) std::int64_t c[3][kD];
+  alignas(64) std::int32_t a[3][kD], b[3][kD], owns[3][kD], X[3][kD], Y[3][kD], bounds[4][kD];
+  put_i(bounds[0], x0);
+  put_i(bounds[1], y0);
+  put_i(bounds[2], x1);
+  put_i(bounds[3], y1);
   vd lambda0[3], lambda_dx[3], lambda_dy[3];
   constexpr double half = kSubpixels / 2;
   for (int k = 0; k < 3; ++k) {
@@ -130,35 +147,31 @@ bool setup_lanes(const DrawState& st, const std::uint32_t* indices, std::size_t 
     const vd cprime = dx * (half - y[i]) - dy * (half - x[i]);
     const vd q = floor_d(cprime * kInvSub);
     const vd rem = cprime - q * double(kSubpixels);
-    store_d(c[k], q + sel((rem > 0.0) | own, splat_d(1.0), splat_d(0.0)));
-    store_d(a[k], -dy);
-    store_d(b[k], dx);
-    store_d(owns[k], sel(own, splat_d(1.0), splat_d(0.0)));
+    const vl ck = __builtin_convertvector(q + sel((rem > 0.0) | own, splat_d(1.0), splat_d(0.0)), vl);
+    std::memcpy(c[k], &ck, sizeof ck);
+    put_i(a[k], -dy);
+    put_i(b[k], dx);
+    put_i(owns[k], sel(own, splat_d(1.0), splat_d(0.0)));
+    put_i(X[k], x[k]);
+    put_i(Y[k], y[k]);
     const vd e0 = double(kSubpixels) * (dx * y0 - dy * x0) + cprime;
     lambda0[k] = e0 * inv_area;
     lambda_dx[k] = (-dy * double(kSubpixels)) * inv_area;
     lambda_dy[k] = (dx * double(kSubpixels)) * inv_area;
   }
-  auto plane = [&](const vd* value, float* out3) {
-    const vd pc = lambda0[0] * value[0] + lambda0[1] * value[1] + lambda0[2] * value[2];
-    const vd px = lambda_dx[0] * value[0] + lambda_dx[1] * value[1] + lambda_dx[2] * value[2];
-    const vd py = lambda_dy[0] * value[0] + lambda_dy[1] * value[1] + lambda_dy[2] * value[2];
-    for (int j = 0; j < kD; ++j) {
-      out3[3 * j + 0] = float(pc[j]);
-      out3[3 * j + 1] = float(px[j]);
-      out3[3 * j + 2] = float(py[j]);
-    }
+  // Planes: [0] at the origin, [1] per pixel in x, [2] per pixel in y.
+  alignas(64) float zp[3][kD], ip[3][kD], b1p[3][kD], b2p[3][kD];
+  auto plane = [&](const vd* value, float (*to)[kD]) {
+    put_f(to[0], lambda0[0] * value[0] + lambda0[1] * value[1] + lambda0[2] * value[2]);
+    put_f(to[1], lambda_dx[0] * value[0] + lambda_dx[1] * value[1] + lambda_dx[2] * value[2]);
+    put_f(to[2], lambda_dy[0] * value[0] + lambda_dy[1] * value[1] + lambda_dy[2] * value[2]);
   };
-  auto single = [&](int k, float* out3) {
-    const vd pc = lambda0[k] * wv[k], px = lambda_dx[k] * wv[k], py = lambda_dy[k] * wv[k];
-    for (int j = 0; j < kD; ++j) {
-      out3[3 * j + 0] = float(pc[j]);
-      out3[3 * j + 1] = float(px[j]);
-      out3[3 * j + 2] = float(py[j]);
-    }
+  auto single = [&](int k, float (*to)[kD]) {
+    put_f(to[0], lambda0[k] * wv[k]);
+    put_f(to[1], lambda_dx[k] * wv[k]);
+    put_f(to[2], lambda_dy[k] * wv[k]);
   };
   const bool flat = st.shading == Shading::Flat;
-  float zp[3 * kD], ip[3 * kD], b1p[3 * kD], b2p[3 * kD];
   plane(zv, zp);
   if (!flat) {
     plane(wv, ip);
@@ -178,20 +191,20 @@ bool setup_lanes(const DrawState& st, const std::uint32_t* indices, std::size_t 
     float* attr = n ? reinterpret_cast<float*>(static_cast<unsigned char*>(memory) + sizeof(TriangleSetup)) : nullptr;
     t->state = &st;
     t->kind = SetupKind::Triangle;
-    t->x0 = std::int32_t(x0[j]);
-    t->y0 = std::int32_t(y0[j]);
-    t->x1 = std::int32_t(x1[j]);
-    t->y1 = std::int32_t(y1[j]);
+    t->x0 = bounds[0][j];
+    t->y0 = bounds[1][j];
+    t->x1 = bounds[2][j];
+    t->y1 = bounds[3][j];
     t->back_face = !is_front;
     for (int k = 0; k < 3; ++k) {
-      t->c[k] = std::int64_t(c[k][j]);
-      t->a[k] = std::int32_t(a[k][j]);
-      t->b[k] = std::int32_t(b[k][j]);
-      t->X[k] = std::int32_t(x[k][j]);
-      t->Y[k] = std::int32_t(y[k][j]);
-      t->owns_edge[k] = owns[k][j] != 0.0;
+      t->c[k] = c[k][j];
+      t->a[k] = a[k][j];
+      t->b[k] = b[k][j];
+      t->X[k] = X[k][j];
+      t->Y[k] = Y[k][j];
+      t->owns_edge[k] = owns[k][j] != 0;
     }
-    t->z = Plane{zp[3 * j], zp[3 * j + 1], zp[3 * j + 2]};
+    t->z = Plane{zp[0][j], zp[1][j], zp[2][j]};
     const float* v0 = rec[0][j];
     const float* v1 = is_ccw ? rec[1][j] : rec[2][j];
     const float* v2 = is_ccw ? rec[2][j] : rec[1][j];
@@ -202,9 +215,9 @@ bool setup_lanes(const DrawState& st, const std::uint32_t* indices, std::size_t 
       const float* p = rec[2][j] + 4 + color;  // the provoking vertex: the last one as given
       t->flat_color = {p[0], p[1], p[2], p[3]};
     } else {
-      t->inv_w = Plane{ip[3 * j], ip[3 * j + 1], ip[3 * j + 2]};
-      t->bw1 = Plane{b1p[3 * j], b1p[3 * j + 1], b1p[3 * j + 2]};
-      t->bw2 = Plane{b2p[3 * j], b2p[3 * j + 1], b2p[3 * j + 2]};
+      t->inv_w = Plane{ip[0][j], ip[1][j], ip[2][j]};
+      t->bw1 = Plane{b1p[0][j], b1p[1][j], b1p[2][j]};
+      t->bw2 = Plane{b2p[0][j], b2p[1][j], b2p[2][j]};
     }
     t->attribute_count = n;
     for (int i = 0; i < n; ++i) {
