@@ -14,7 +14,8 @@
 
 namespace shade::detail {
 
-constexpr int kTileSize = 64;
+constexpr int kTileShift = 6;
+constexpr int kTileSize = 1 << kTileShift;
 
 // 16 bytes. A triangle to set up in the tile carries its vertex indices, so that the tile
 // reads its vertices without going through the draw's index list (one cache miss fewer per
@@ -54,8 +55,9 @@ public:
   // A triangle of draw slot `draw` with vertices i0, i1, i2, to set up in each tile its pixel
   // bounds [x0, x1) x [y0, y1) touch.
   void add(std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const TriangleBounds& b) {
-    const int tx0 = b.x0 / kTileSize, tx1 = (b.x1 - 1) / kTileSize;
-    const int ty0 = b.y0 / kTileSize, ty1 = (b.y1 - 1) / kTileSize;
+    // Bounds are inside the framebuffer, so not negative: shifts divide.
+    const int tx0 = b.x0 >> kTileShift, tx1 = (b.x1 - 1) >> kTileShift;
+    const int ty0 = b.y0 >> kTileShift, ty1 = (b.y1 - 1) >> kTileShift;
     if (tx0 == tx1 && ty0 == ty1) {  // the common case: inside one tile
       bins_[std::size_t(ty0 * cols_ + tx0)].push_back(BinEntry{draw, {i0, i1, i2}});
       ++entries_;

@@ -485,25 +485,27 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
         continue;
       }
       if (o0 & o1 & o2) continue;  // entirely outside one plane
-      const float* v0 = vertex(i0);
-      const float* v1 = vertex(i1);
-      const float* v2 = vertex(i2);
       if ((o0 | o1 | o2) == 0) {
         if (out) {
           TriangleBounds b;
           if (!triangle_bounds(st, window(i0), window(i1), window(i2), b, counts.triangles_culled)) continue;
-          const int tiles = ((b.x1 - 1) / kTileSize - b.x0 / kTileSize + 1) * ((b.y1 - 1) / kTileSize - b.y0 / kTileSize + 1);
+          // Bounds are inside the raster rectangle, so not negative: shifts divide.
+          const int tiles = (((b.x1 - 1) >> kTileShift) - (b.x0 >> kTileShift) + 1) *
+                            (((b.y1 - 1) >> kTileShift) - (b.y0 >> kTileShift) + 1);
           if (tiles <= kDeferredSetupTiles) {
             ++counts.triangles_drawn;
             out->add(draw_slot, i0, i1, i2, b);
             continue;
           }
         }
-        if (const TriangleSetup* tri = setup_triangle(a, st, window(i0), window(i1), window(i2), v0, v1, v2, v2,
-                                                      counts.triangles_culled))
+        if (const TriangleSetup* tri = setup_triangle(a, st, window(i0), window(i1), window(i2), vertex(i0), vertex(i1),
+                                                      vertex(i2), vertex(i2), counts.triangles_culled))
           emit_setup(tri);
         continue;
       }
+      const float* v0 = vertex(i0);
+      const float* v1 = vertex(i1);
+      const float* v2 = vertex(i2);
       ++counts.triangles_clipped;
       const int m = clip_triangle(planes, o0 | o1 | o2, v0, v1, v2, stride, cpoly, cscratch);
       for (int k = 1; k + 1 < m; ++k) {
