@@ -177,10 +177,9 @@ void clear_rect(const FramebufferView& v, const Rect& r, const ClearValues& c, b
   for (int y = r.y; y < r.y + r.height; ++y) {
     if (c.color) {
       std::uint8_t* p = v.color_row(y) + 4 * std::ptrdiff_t(r.x);
-      if (streaming && all && stream_fill(p, packed, r.width)) {
-      } else if (all) {
+      if (all && !(streaming && stream_fill(p, packed, r.width))) {
         for (int x = 0; x < r.width; ++x) std::memcpy(p + 4 * x, &packed, 4);
-      } else {
+      } else if (!all) {
         for (int x = 0; x < r.width; ++x)
           for (int k = 0; k < 4; ++k)
             if (c.mask[std::size_t(k)]) p[4 * x + k] = c.rgba[k];

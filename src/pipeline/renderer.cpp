@@ -372,17 +372,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, fb.width(), fb.height());
   const NormalTransform nt = make_normal_transform(c.eye_from_object);
   const int chunks = int((n + kVertexChunk - 1) / kVertexChunk);
-  KernelWindowIn win;
-  for (int i = 0; i < kClipPlanes; ++i) {
-    for (int k = 0; k < 4; ++k) win.planes[i][k] = planes.p[i][k];
-    win.planes[i][4] = planes.d[i];
-  }
-  win.vx = st.vx;
-  win.vy = st.vy;
-  win.vw = st.vw;
-  win.vh = st.vh;
-  win.depth_near = st.depth_near;
-  win.depth_far = st.depth_far;
+  const KernelWindowIn win = window_kernel_input(st, planes);
   const Kernels& kern = kernels();
   pool.parallel_for(chunks, [&](int chunk, int) {
     const std::size_t first = std::size_t(chunk) * kVertexChunk;

@@ -3,6 +3,7 @@
 // triangle's pixel origin so that they stay precise far from the window origin.
 #include "setup/setup.hpp"
 
+#include "clip/clip.hpp"
 #include "core/arena.hpp"
 
 #include <algorithm>
@@ -151,6 +152,21 @@ const PointSetup* setup_point(FrameArena& arena, const DrawState& st, const floa
     p->flat_color = {c[0], c[1], c[2], c[3]};
   }
   return p;
+}
+
+KernelWindowIn window_kernel_input(const DrawState& st, const ClipPlanes& planes) {
+  KernelWindowIn in;
+  for (int i = 0; i < kClipPlanes; ++i) {
+    for (int k = 0; k < 4; ++k) in.planes[i][k] = planes.p[i][k];
+    in.planes[i][4] = planes.d[i];
+  }
+  in.vx = st.vx;
+  in.vy = st.vy;
+  in.vw = st.vw;
+  in.vh = st.vh;
+  in.depth_near = st.depth_near;
+  in.depth_far = st.depth_far;
+  return in;
 }
 
 WindowVertex window_vertex(const DrawState& st, const float* clip) {

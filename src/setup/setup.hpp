@@ -3,6 +3,7 @@
 // attributes. Raster reads only the TriangleSetup, never vertices (DESIGN.md).
 #pragma once
 
+#include "kernels/kernels.hpp"
 #include "lighting/lighting.hpp"
 #include "vertex/vertex.hpp"
 
@@ -160,6 +161,10 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const DrawState& state, c
                                     std::uint64_t& stats_culled);
 
 WindowVertex window_vertex(const DrawState& st, const float* clip_xyzw);
+
+struct ClipPlanes;  // clip/clip.hpp
+// What the window_vertices kernel (outcode() and window_vertex() for many vertices) reads.
+KernelWindowIn window_kernel_input(const DrawState& st, const ClipPlanes& planes);
 
 // Facing, culling and pixel bounds of a triangle (the first part of setup, shared with binning).
 // False when it is culled, has zero area (both counted in stats_culled) or covers no pixel

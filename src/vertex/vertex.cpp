@@ -114,6 +114,16 @@ struct Block {
   alignas(64) float front[14][kBlock];
   alignas(64) float back[14][kBlock];
   alignas(64) float out[4][kBlock];
+
+  // Vertices [first, first + m) through the transform kernel: clip positions into the
+  // `records` (`stride` floats each), eye positions and normals into p and n.
+  void transform(const Kernels& kern, const KernelVertexIn& vin, std::size_t first, int m, float* records,
+                 std::size_t stride) {
+    kern.transform_vertices(vin, first, m, KernelVertexOut{{clip[0], clip[1], clip[2], clip[3]}, {p[0], p[1], p[2]},
+                                                           {n[0], n[1], n[2]}});
+    for (int k = 0; k < m; ++k)
+      for (int c = 0; c < 4; ++c) records[std::size_t(k) * stride + std::size_t(c)] = clip[c][k];
+  }
 };
 
 // What the transform kernel reads of a draw.
@@ -152,12 +162,9 @@ void process_vertices(const DrawCall& call, const LightingSetup& lighting,
       Block b;
       for (std::size_t done = 0; done < count; done += kBlock) {
         const int m = int(std::min<std::size_t>(kBlock, count - done));
-        kern.transform_vertices(vin, first + done, m, KernelVertexOut{{b.clip[0], b.clip[1], b.clip[2], b.clip[3]},
-                                                                     {b.p[0], b.p[1], b.p[2]},
-                                                                     {b.n[0], b.n[1], b.n[2]}});
+        b.transform(kern, vin, first + done, m, out + done * stride, stride);
         for (int k = 0; k < m; ++k) {
           float* o = out + (done + std::size_t(k)) * stride;
-          for (int c = 0; c < 4; ++c) o[c] = b.clip[c][k];
           for (int c = 0; c < 3; ++c) {
             o[4 + layout.eye + c] = b.p[c][k];
             o[4 + layout.normal + c] = b.n[c][k];
@@ -188,13 +195,9 @@ void process_vertices(const DrawCall& call, const LightingSetup& lighting,
   Block b;
   for (std::size_t done = 0; done < count; done += kBlock) {
     const int m = int(std::min<std::size_t>(kBlock, count - done));
-    kern.transform_vertices(vin, first + done, m, KernelVertexOut{{b.clip[0], b.clip[1], b.clip[2], b.clip[3]},
-                                                                 {b.p[0], b.p[1], b.p[2]},
-                                                                 {b.n[0], b.n[1], b.n[2]}});
+    b.transform(kern, vin, first + done, m, out + done * stride, stride);
     for (int k = 0; k < m; ++k) {
       const std::size_t i = first + done + std::size_t(k);
-      float* o = out + (done + std::size_t(k)) * stride;
-      for (int c = 0; c < 4; ++c) o[c] = b.clip[c][k];
       if (vary_front || vary_back) {
         const glm::vec4 color = call.colors.empty() ? call.color : call.colors[i];
         float packed[kMaterialFloats];

@@ -403,17 +403,7 @@ TEST(Kernels, WindowVerticesIsOutcodeAndWindowVertexToTheBit) {
       st.depth_near = variant == 3 ? 0.9f : 0.0f;
       st.depth_far = variant == 3 ? 0.1f : 1.0f;
       const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, W, H);
-      KernelWindowIn in;
-      for (int i = 0; i < kClipPlanes; ++i) {
-        for (int c = 0; c < 4; ++c) in.planes[i][c] = planes.p[i][c];
-        in.planes[i][4] = planes.d[i];
-      }
-      in.vx = st.vx;
-      in.vy = st.vy;
-      in.vw = st.vw;
-      in.vh = st.vh;
-      in.depth_near = st.depth_near;
-      in.depth_far = st.depth_far;
+      const KernelWindowIn in = window_kernel_input(st, planes);
       const int count = 37 + variant * 11, stride = 9, rstride = record_stride_for(4);
       std::vector<float> verts(std::size_t(count * stride));
       for (int i = 0; i < count; ++i) {
