@@ -129,12 +129,24 @@ struct KernelTile {
 using RasterTriangleFn = void (*)(const TriangleSetup& t, const KernelRasterState& state, const KernelTile& tile,
                                   const KernelTarget& target, std::int32_t winner_id);
 
+// Sets up and draws, in order, `count` triangles of one draw into one tile, as setup_triangles()
+// and raster_triangle() would one by one (bit for bit), with triangle i's vertex indices at
+// indices[3 i ...] and winner id first_id + i. A small triangle is drawn straight from the setup
+// lanes without a TriangleSetup: out[i] is then nullptr, unless deferred shading made it the
+// winner of a pixel (a setup in `arena`, as for every larger triangle). Returns how many, from the
+// first, it drew: as setup_triangles(), it stops before a group holding a triangle
+// setup_triangle() would reject, and returns 0 for a state that is not the kernels' (use_kernel).
+using DrawTrianglesFn = int (*)(const DrawState& st, const std::uint32_t* indices, int count, FrameArena& arena,
+                                const KernelTile& tile, const KernelTarget& target, std::int32_t first_id,
+                                const TriangleSetup** out);
+
 struct Kernels {
   const char* isa;
   int lanes;
   LightPointsFn light_points;
   RasterTriangleFn raster_triangle;
   SetupTrianglesFn setup_triangles;
+  DrawTrianglesFn draw_triangles;
   TransformVerticesFn transform_vertices;
   WindowVerticesFn window_vertices;
 };

@@ -6,6 +6,7 @@
 // Numbers: reduced edge values in int32 (an edge that crosses the tile stays below 2^30 in it,
 // see clip.hpp's guard band); planes in float relative to the triangle's (x0, y0).
 #include "kernels/kernels.hpp"
+#include "kernels/setup_lanes.hpp"
 #include "kernels/simd.hpp"
 #include "setup/setup.hpp"
 
@@ -38,10 +39,72 @@ struct ActiveEdges {
   std::int32_t e0[3], a[3], b[3];
 };
 
-// What stays the same over a triangle's blocks.
+// The pixels of a triangle to draw, inside the tile.
 struct Span {
-  std::int32_t rx0, ry0, rx1, ry1;  // the pixels to draw, inside the tile
-  vi flat;                          // the packed flat colour (kRasterFlat)
+  std::int32_t rx0, ry0, rx1, ry1;
+};
+
+inline std::int32_t pack_flat(const float* f) {
+  std::int32_t packed = 0;
+  for (int c = 0; c < 4; ++c) {
+    float v = f[c];
+    v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+    packed |= std::int32_t(static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c));
+  }
+  return packed;
+}
+
+// What shade_block reads of a triangle, from a TriangleSetup ...
+struct FromSetup {
+  const TriangleSetup& t;
+  std::int32_t id;
+  std::int32_t flat;  // the packed flat colour (kRasterFlat)
+  std::int32_t x0() const { return t.x0; }
+  std::int32_t y0() const { return t.y0; }
+  const Plane& z() const { return t.z; }
+  const Plane& inv_w() const { return t.inv_w; }
+  const Plane& bw1() const { return t.bw1; }
+  const Plane& bw2() const { return t.bw2; }
+  std::int32_t flat_rgba() const { return flat; }
+  // Attribute c's value at vertex 0 and differences to vertices 1 and 2 (3 floats a channel).
+  const float* colors() const { return t.attributes; }
+  std::int32_t winner() const { return id; }
+};
+
+// ... or from lane j of a setup done in lanes (setup_lanes.hpp), where nothing is written to
+// memory unless a pixel needs it: deferred shading's winners need a TriangleSetup, made then.
+struct FromLanes {
+  const DrawState& st;
+  const Lanes& L;
+  int j;
+  std::int32_t id;
+  FrameArena& arena;
+  const TriangleSetup** out;
+  float at[12] = {};
+  std::int32_t x0() const { return L.bounds[0][j]; }
+  std::int32_t y0() const { return L.bounds[1][j]; }
+  Plane z() const { return {L.zp[0][j], L.zp[1][j], L.zp[2][j]}; }
+  Plane inv_w() const { return {L.ip[0][j], L.ip[1][j], L.ip[2][j]}; }
+  Plane bw1() const { return {L.b1p[0][j], L.b1p[1][j], L.b1p[2][j]}; }
+  Plane bw2() const { return {L.b2p[0][j], L.b2p[1][j], L.b2p[2][j]}; }
+  std::int32_t flat_rgba() const { return pack_flat(lane_flat_color(st, L, j)); }
+  // The colour attributes as materialize() computes them (the four from the face's first).
+  const float* colors() {
+    const int first = 4 + st.attribute_offset[L.front[j] ? 0 : 1][0];
+    const float* v0 = L.rec[0][j] + first;
+    const float* v1 = lane_v1(L, j) + first;
+    const float* v2 = lane_v2(L, j) + first;
+    for (int c = 0; c < 4; ++c) {
+      at[3 * c] = v0[c];
+      at[3 * c + 1] = v1[c] - v0[c];
+      at[3 * c + 2] = v2[c] - v0[c];
+    }
+    return at;
+  }
+  std::int32_t winner() {
+    if (!*out) *out = materialize(st, L, j, arena);
+    return id;
+  }
 };
 
 // Lane i of a block of BW columns is pixel (i % BW, i / BW) of the block.
@@ -60,17 +123,17 @@ template <int BW> inline vi block_row() {
 // lanes `mask` through the depth test, then their colour (or winner). Rows past `rows` are
 // neither read nor written. Only in a tile narrower than a block (the last tile column of a
 // narrow framebuffer) can lanes fall outside the framebuffer; those blocks go lane by lane.
-template <int BW>
-inline void shade_block(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
-                        const KernelTarget& target, std::int32_t winner_id, const Span& sp, vi mask, std::int32_t bx,
-                        std::int32_t y, int rows) {
+template <int BW, class Tri>
+inline void shade_block(Tri& t, const KernelRasterState& rs, const KernelTile& tile, const KernelTarget& target,
+                        vi mask, std::int32_t bx, std::int32_t y, int rows) {
   const vi col = block_col<BW>(), row = block_row<BW>();
   const vi px = col + bx, py = row + y;
   const bool full = bx + BW <= target.width;
-  const vf fx = to_float(px - t.x0), fy = to_float(py - t.y0);
+  const vf fx = to_float(px - t.x0()), fy = to_float(py - t.y0());
   // Depth (the scalar path's plane evaluation: c + dx * fx + dy * fy).
   if (rs.depth_test) {
-    const vf z = t.z.c + t.z.dx * fx + t.z.dy * fy;
+    const Plane zp = t.z();
+    const vf z = zp.c + zp.dx * fx + zp.dy * fy;
     const vf zc = select(z > rs.depth_min, select(z < rs.depth_max, z, splat(rs.depth_max)), splat(rs.depth_min));
     float* dp = target.depth + std::ptrdiff_t(target.width) * y + bx;
     vf stored;
@@ -96,17 +159,18 @@ inline void shade_block(const TriangleSetup& t, const KernelRasterState& rs, con
   // (or, in a narrow last tile, inside the row's 64 entries).
   std::int32_t* win = tile.winners + (y - tile.y) * 64 + (bx - tile.x);
   if (rs.mode == kRasterDeferred) {
-    store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(winner_id), load_rows_i<BW>(win, 64, rows)));
+    store_rows_i<BW>(win, 64, rows, select_i(mask, splat_i(t.winner()), load_rows_i<BW>(win, 64, rows)));
     return;
   }
   vi rgba;
   if (rs.mode == kRasterFlat) {
-    rgba = sp.flat;
+    rgba = splat_i(t.flat_rgba());
   } else {
-    const float* at = t.attributes;
-    const vf r = 1.0f / (t.inv_w.c + t.inv_w.dx * fx + t.inv_w.dy * fy);
-    const vf b1 = (t.bw1.c + t.bw1.dx * fx + t.bw1.dy * fy) * r;
-    const vf b2 = (t.bw2.c + t.bw2.dx * fx + t.bw2.dy * fy) * r;
+    const float* at = t.colors();
+    const Plane iw = t.inv_w(), p1 = t.bw1(), p2 = t.bw2();
+    const vf r = 1.0f / (iw.c + iw.dx * fx + iw.dy * fy);
+    const vf b1 = (p1.c + p1.dx * fx + p1.dy * fy) * r;
+    const vf b2 = (p2.c + p2.dx * fx + p2.dy * fy) * r;
     rgba = splat_i(0);
     for (int c = 0; c < 4; ++c) {
       const vf v = at[3 * c] + b1 * at[3 * c + 1] + b2 * at[3 * c + 2];
@@ -138,8 +202,8 @@ inline void shade_block(const TriangleSetup& t, const KernelRasterState& rs, con
 // the next tile, which another thread owns: the last block of a row moves left to end at the
 // tile's edge and masks the lanes the block before it drew.
 template <int BW>
-void raster_blocks(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
-                   const KernelTarget& target, std::int32_t winner_id, const ActiveEdges& ed, const Span& sp) {
+void raster_blocks(FromSetup& t, const KernelRasterState& rs, const KernelTile& tile, const KernelTarget& target,
+                   const ActiveEdges& ed, const Span& sp) {
   constexpr int BH = kLanes / BW;
   const vi col = block_col<BW>(), row = block_row<BW>();
   vi lane_edge[3];
@@ -157,7 +221,7 @@ void raster_blocks(const TriangleSetup& t, const KernelRasterState& rs, const Ke
       vi mask = rows_in & (px >= x) & (px < sp.rx1);
       for (int k = 0; k < ed.count; ++k) mask &= (lane_edge[k] + (row_base[k] + ed.a[k] * (bx - sp.rx0))) > 0;
       if (!any(mask)) continue;
-      shade_block<BW>(t, rs, tile, target, winner_id, sp, mask, bx, y, rows);
+      shade_block<BW>(t, rs, tile, target, mask, bx, y, rows);
     }
   }
 }
@@ -165,51 +229,51 @@ void raster_blocks(const TriangleSetup& t, const KernelRasterState& rs, const Ke
 // Blocks of BW columns for a w x h rectangle: ceil(w / BW) * ceil(h / (kLanes / BW)).
 constexpr int blocks(int w, int h, int bw) { return ((w + bw - 1) / bw) * ((h + kLanes / bw - 1) / (kLanes / bw)); }
 
+// The pixels of [x0, x1) x [y0, y1) inside the tile; false when none.
+inline bool span_in_tile(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1, const KernelTile& tile,
+                         Span& sp) {
+  sp.rx0 = x0 > tile.x ? x0 : tile.x;
+  sp.ry0 = y0 > tile.y ? y0 : tile.y;
+  sp.rx1 = x1 < tile.x + tile.width ? x1 : tile.x + tile.width;
+  sp.ry1 = y1 < tile.y + tile.height ? y1 : tile.y + tile.height;
+  return sp.rx0 < sp.rx1 && sp.ry0 < sp.ry1;
+}
+
+// A small triangle (the common case in a dense mesh) whose rectangle fits one block of
+// 4 x (kLanes / 4) pixels and whose edge coefficients fit int32 (|c| < 2^30, |a|, |b| < 2^14,
+// pixel coordinates below 2^14: every sum stays below 2^31): its edges evaluated straight at the
+// block's pixels, without the edge analysis and block choice of larger triangles. The same
+// integers as the reduced edge equations stepped in raster_blocks(), so the same coverage.
+// False (nothing drawn) when the rectangle does not fit one block.
+template <class Tri>
+inline bool tiny_triangle(Tri& t, const std::int32_t* c, const std::int32_t* a, const std::int32_t* b, const Span& sp,
+                          const KernelRasterState& rs, const KernelTile& tile, const KernelTarget& target) {
+  constexpr int TW = 4, TH = kLanes / TW;
+  if (sp.rx1 - sp.rx0 > TW || sp.ry1 - sp.ry0 > TH || tile.width < TW) return false;
+  const std::int32_t tile_x1 = tile.x + tile.width;
+  const std::int32_t bx = sp.rx0 + TW > tile_x1 ? tile_x1 - TW : sp.rx0;
+  const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
+  vi mask = (px >= sp.rx0) & (px < sp.rx1) & (py < sp.ry1);
+  for (int k = 0; k < 3; ++k) mask &= (c[k] + a[k] * px + b[k] * py) > 0;
+  if (any(mask)) shade_block<TW>(t, rs, tile, target, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
+  return true;
+}
+
 }  // namespace
 
 void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const KernelTile& tile,
                      const KernelTarget& target, std::int32_t winner_id) {
   Span sp;
-  sp.rx0 = t.x0 > tile.x ? t.x0 : tile.x;
-  sp.ry0 = t.y0 > tile.y ? t.y0 : tile.y;
-  sp.rx1 = t.x1 < tile.x + tile.width ? t.x1 : tile.x + tile.width;
-  sp.ry1 = t.y1 < tile.y + tile.height ? t.y1 : tile.y + tile.height;
-  if (sp.rx0 >= sp.rx1 || sp.ry0 >= sp.ry1) return;
+  if (!span_in_tile(t.x0, t.y0, t.x1, t.y1, tile, sp)) return;
+  FromSetup from{t, winner_id, rs.mode == kRasterFlat ? pack_flat(&t.flat_color.x) : 0};
 
-  sp.flat = splat_i(0);
-  if (rs.mode == kRasterFlat) {
-    const float* f = &t.flat_color.x;
-    std::int32_t packed = 0;
-    for (int c = 0; c < 4; ++c) {
-      float v = f[c];
-      v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-      packed |= std::int32_t(static_cast<std::uint32_t>(v * 255.0f + 0.5f) << (8 * c));
-    }
-    sp.flat = splat_i(packed);
-  }
-
-  // A small triangle (the common case in a dense mesh) whose rectangle fits one block of
-  // 4 x (kLanes / 4) pixels: its edges evaluated straight at the block's pixels, in int32
-  // when they fit (|c| < 2^30, |a|, |b| < 2^14, pixel coordinates below 2^14: every sum stays
-  // below 2^31), without the edge analysis and block choice of larger triangles. The same
-  // integers as the reduced edge equations stepped below, so the same coverage.
   bool fits = true;
   for (int k = 0; k < 3; ++k)
     fits &= t.c[k] < (std::int64_t(1) << 30) && t.c[k] > -(std::int64_t(1) << 30) && t.a[k] < (1 << 14) &&
             t.a[k] > -(1 << 14) && t.b[k] < (1 << 14) && t.b[k] > -(1 << 14);
-  {
-    constexpr int TW = 4, TH = kLanes / TW;
-    const std::int32_t tile_x1 = tile.x + tile.width;
-    if (sp.rx1 - sp.rx0 <= TW && sp.ry1 - sp.ry0 <= TH && tile.width >= TW) {
-      if (fits) {
-        const std::int32_t bx = sp.rx0 + TW > tile_x1 ? tile_x1 - TW : sp.rx0;
-        const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
-        vi mask = (px >= sp.rx0) & (px < sp.rx1) & (py < sp.ry1);
-        for (int k = 0; k < 3; ++k) mask &= (std::int32_t(t.c[k]) + t.a[k] * px + t.b[k] * py) > 0;
-        if (any(mask)) shade_block<TW>(t, rs, tile, target, winner_id, sp, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
-        return;
-      }
-    }
+  if (fits) {
+    const std::int32_t c[3] = {std::int32_t(t.c[0]), std::int32_t(t.c[1]), std::int32_t(t.c[2])};
+    if (tiny_triangle(from, c, t.a, t.b, sp, rs, tile, target)) return;
   }
 
   // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped. A
@@ -242,17 +306,45 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
   const int w = sp.rx1 - sp.rx0, h = sp.ry1 - sp.ry0;
 #if defined(__AVX512F__)
   const int b16 = blocks(w, h, 16), b8 = blocks(w, h, 8), b4 = blocks(w, h, 4);
-  if (b16 <= b8 && b16 <= b4) return raster_blocks<16>(t, rs, tile, target, winner_id, ed, sp);
-  if (b8 <= b4) return raster_blocks<8>(t, rs, tile, target, winner_id, ed, sp);
-  return raster_blocks<4>(t, rs, tile, target, winner_id, ed, sp);
+  if (b16 <= b8 && b16 <= b4) return raster_blocks<16>(from, rs, tile, target, ed, sp);
+  if (b8 <= b4) return raster_blocks<8>(from, rs, tile, target, ed, sp);
+  return raster_blocks<4>(from, rs, tile, target, ed, sp);
 #elif defined(__AVX__)
-  if (blocks(w, h, 8) <= blocks(w, h, 4)) return raster_blocks<8>(t, rs, tile, target, winner_id, ed, sp);
-  return raster_blocks<4>(t, rs, tile, target, winner_id, ed, sp);
+  if (blocks(w, h, 8) <= blocks(w, h, 4)) return raster_blocks<8>(from, rs, tile, target, ed, sp);
+  return raster_blocks<4>(from, rs, tile, target, ed, sp);
 #else
   (void)w;
   (void)h;
-  return raster_blocks<kLanes>(t, rs, tile, target, winner_id, ed, sp);
+  return raster_blocks<kLanes>(from, rs, tile, target, ed, sp);
 #endif
+}
+
+
+int draw_triangles(const DrawState& st, const std::uint32_t* indices, int count, FrameArena& arena,
+                   const KernelTile& tile, const KernelTarget& target, std::int32_t first_id,
+                   const TriangleSetup** out) {
+  if (!st.attributes_ready || !st.records || !st.use_kernel) return 0;
+  const KernelRasterState& rs = st.raster;
+  for (int first = 0; first < count; first += kD) {
+    const int m = count - first < kD ? count - first : kD;
+    Lanes L;
+    if (!compute_lanes(st, indices + std::size_t(first) * 3, 3, m, L)) return first;
+    for (int j = 0; j < m; ++j) {
+      const int i = first + j;
+      out[i] = nullptr;
+      Span sp;
+      if (!span_in_tile(L.bounds[0][j], L.bounds[1][j], L.bounds[2][j], L.bounds[3][j], tile, sp)) continue;
+      if (L.fits[j]) {
+        FromLanes from{st, L, j, first_id + i, arena, out + i};
+        const std::int32_t c[3] = {std::int32_t(L.c[0][j]), std::int32_t(L.c[1][j]), std::int32_t(L.c[2][j])};
+        const std::int32_t a[3] = {L.a[0][j], L.a[1][j], L.a[2][j]}, b[3] = {L.b[0][j], L.b[1][j], L.b[2][j]};
+        if (tiny_triangle(from, c, a, b, sp, rs, tile, target)) continue;
+      }
+      out[i] = materialize(st, L, j, arena);
+      raster_triangle(*out[i], rs, tile, target, first_id + i);
+    }
+  }
+  return count;
 }
 
 }  // namespace shade::detail::SHADE_ISA

@@ -230,7 +230,8 @@ void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, c
         p = s.setups[id];
       } else {
         const DrawState& st = *draws[e.draw];
-        // This entry and the next ones of the same draw, set up together.
+        // This entry and the next ones of the same draw, set up (and, for the kernels' draws,
+        // drawn) together.
         std::uint32_t indices[3 * kSetupBatch];
         std::size_t m = 0;
         while (m < std::size_t(kSetupBatch) && i + m < bin.size() && bin[i + m].draw == e.draw) {
@@ -239,8 +240,26 @@ void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, c
         }
         const bool kept = !st.use_kernel || st.raster.mode == kRasterDeferred;
         if (!kept) s.batch_arena.reset();
-        batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), kept ? s.arena : s.batch_arena,
-                                                      s.setups.data() + id));
+        FrameArena& setup_arena = kept ? s.arena : s.batch_arena;
+        if (st.use_kernel) {
+          if (!winners_clean) {
+            std::memset(s.winners, 0, sizeof s.winners);
+            winners_clean = true;
+          }
+          ktile.winners_live = pending ? 1 : 0;
+          const int drawn = k.draw_triangles(st, indices, int(m), setup_arena, ktile, target, std::int32_t(id + 1),
+                                             s.setups.data() + id);
+          pending |= drawn > 0 && st.raster.mode == kRasterDeferred;
+          if (drawn > 0) {
+            for (std::size_t j = 1; j < std::size_t(drawn); ++j)
+              if (i + kAhead + j < bin.size()) prefetch(bin[i + kAhead + j]);
+            i += std::size_t(drawn) - 1;
+            continue;
+          }
+          batch_end = i;
+        } else {
+          batch_end = i + std::size_t(k.setup_triangles(st, indices, 3, int(m), setup_arena, s.setups.data() + id));
+        }
         if (i < batch_end) {
           p = s.setups[id];
         } else {

@@ -319,6 +319,169 @@ TEST(Kernels, SetupTrianglesMatchesSetupTriangle) {
   EXPECT_GT(stopped, 10);
 }
 
+// Draw: batches of triangles of one draw through draw_triangles (each ISA), which draws small
+// ones straight from its setup lanes, and the same triangles one by one through setup_triangle
+// and raster_triangle; colour, depth and the deferred winners must agree to the bit, every
+// winner must have its setup (the one setup_triangle makes), and where the kernel stops (a
+// rejected triangle) the rest goes the one-by-one way, as the tile does. Mostly tiny
+// triangles (the straight path), some larger ones, a framebuffer whose last tile column is 3
+// pixels wide, each raster mode, Less and LessEqual, a partial colour mask, two-sided colours.
+TEST(Kernels, DrawTrianglesMatchesSetupAndRasterOneByOne) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> u(-1.1f, 1.1f), c01(0.0f, 1.0f);
+  int drawn_straight = 0, stopped = 0, winners_checked = 0;
+  for (const auto& [W, H] : {std::pair{150, 97}, std::pair{67, 70}})
+  for (const Kernels* k : available()) {
+    for (int mode = 0; mode < 5; ++mode) {
+      // 0 flat, 1 Gouraud (two-sided), 2 Gouraud LessEqual under a partial mask, 3 deferred,
+      // 4 depth only.
+      DrawState st;
+      const CompareFunc func = mode == 2 ? CompareFunc::LessEqual : CompareFunc::Less;
+      st.shading = mode == 0 ? Shading::Flat : mode == 3 ? Shading::Phong : Shading::Gouraud;
+      st.front_is_ccw = mode != 1;
+      st.raster_rect = {0, 0, W, H};
+      st.vw = float(W);
+      st.vh = float(H);
+      st.depth_func = func;
+      st.color_write_mask = mode == 2 ? 0x00ffff00u : mode == 4 ? 0u : 0xffffffffu;
+      if (mode == 3) {
+        st.pixel_lighting = true;
+        st.layout.count = 10;
+        st.layout.eye = 0;
+        st.layout.normal = 3;
+        st.layout.color = 6;
+      } else {
+        st.layout.count = mode == 1 ? 8 : 4;
+        st.layout.front_color = 0;
+        st.layout.back_color = mode == 1 ? 4 : -1;
+      }
+      const std::int32_t rmode = mode == 0 ? kRasterFlat : mode == 3 ? kRasterDeferred : mode == 4 ? kRasterDepthOnly
+                                                                                                    : kRasterGouraud;
+      st.raster = {rmode, 1, 1, std::int32_t(func), st.color_write_mask, 0.0f, 1.0f};
+      prepare_attributes(st);
+      // Vertices in clusters (tiny triangles share them, as in a dense mesh) and some spread out.
+      const int n = 600;
+      const int stride = record_stride_for(st.layout.count);
+      std::vector<float> records(std::size_t(n * stride) + 16);
+      float* base = records.data();
+      while (reinterpret_cast<std::uintptr_t>(base) % 32) ++base;
+      for (int i = 0; i < n; ++i) {
+        float clip[4];
+        clip[3] = 0.5f + c01(rng);
+        const float cx = u(rng), cy = u(rng);
+        const float spread = i % 10 == 0 ? 0.3f : 0.01f;
+        clip[0] = (cx + spread * u(rng)) * clip[3];
+        clip[1] = (cy + spread * u(rng)) * clip[3];
+        clip[2] = u(rng) * 0.9f * clip[3];
+        const WindowVertex w = window_vertex(st, clip);
+        float* rec = base + i * stride;
+        std::memcpy(rec, &w, sizeof w);
+        for (int c = 0; c < st.layout.count; ++c) rec[4 + c] = c01(rng);
+      }
+      st.records = base;
+      st.record_stride = stride;
+      // Triangles: mostly three vertices of one small neighbourhood (found among close ones).
+      std::vector<std::uint32_t> tri;
+      std::uniform_int_distribution<int> pick(0, n - 1);
+      auto window_of = [&](int i) { return record_window(base + i * stride); };
+      for (int t = 0; t < 900; ++t) {
+        const int a = pick(rng);
+        int b = a, c = a;
+        if (t % 7 == 0) {
+          b = pick(rng);
+          c = pick(rng);
+        } else {
+          // The two vertices nearest to a of a few random ones, within 4 pixels.
+          for (int tries = 0; tries < 400 && (b == a || c == a || b == c); ++tries) {
+            const int q = pick(rng);
+            const WindowVertex wa = window_of(a), wq = window_of(q);
+            if (q == a || std::abs(wq.X - wa.X) > 4 * kSubpixels || std::abs(wq.Y - wa.Y) > 4 * kSubpixels) continue;
+            if (b == a) b = q;
+            else if (q != b) c = q;
+          }
+          if (b == a || c == a || b == c) {
+            // No neighbours: a made-up tiny triangle around a's position, from its copies.
+            b = pick(rng);
+            c = pick(rng);
+          }
+        }
+        if (t % 97 == 5) c = b;  // degenerate: rejected, the kernel stops before its group
+        tri.insert(tri.end(), {std::uint32_t(a), std::uint32_t(b), std::uint32_t(c)});
+      }
+      const int count = int(tri.size() / 3);
+      std::vector<std::uint8_t> color_a(std::size_t(W * H * 4), 0), color_b(color_a);
+      std::vector<float> depth_a(std::size_t(W * H), 1.0f), depth_b(depth_a);
+      const KernelTarget ka{color_a.data(), W * 4, depth_a.data(), W};
+      const KernelTarget kb{color_b.data(), W * 4, depth_b.data(), W};
+      std::vector<std::int32_t> win_a(64 * 64), win_b(64 * 64);
+      FrameArena arena;
+      std::uint64_t culled = 0;
+      for (int ty = 0; ty < H; ty += 64)
+        for (int tx = 0; tx < W; tx += 64) {
+          std::fill(win_a.begin(), win_a.end(), 0);
+          std::fill(win_b.begin(), win_b.end(), 0);
+          const KernelTile tile_a{tx, ty, std::min(64, W - tx), std::min(64, H - ty), win_a.data(), 1};
+          const KernelTile tile_b{tx, ty, std::min(64, W - tx), std::min(64, H - ty), win_b.data(), 1};
+          std::vector<const TriangleSetup*> out(std::size_t(count), nullptr), want(std::size_t(count), nullptr);
+          // One by one.
+          for (int i = 0; i < count; ++i) {
+            const float* r[3];
+            for (int j = 0; j < 3; ++j) r[j] = record_of(st, tri[std::size_t(3 * i + j)]);
+            want[std::size_t(i)] = setup_triangle(arena, st, record_window(r[0]), record_window(r[1]),
+                                                  record_window(r[2]), r[0], r[1], r[2], r[2], culled);
+            if (want[std::size_t(i)]) k->raster_triangle(*want[std::size_t(i)], st.raster, tile_b, kb, i + 1);
+          }
+          // In batches of 1 to kSetupBatch, falling back one by one where the kernel stops.
+          for (int i = 0; i < count;) {
+            const int m = std::min(count - i, 1 + (i / 3) % kSetupBatch);
+            const int done = k->draw_triangles(st, tri.data() + 3 * i, m, arena, tile_a, ka, i + 1, out.data() + i);
+            ASSERT_GE(done, 0);
+            ASSERT_LE(done, m);
+            for (int j = i; j < i + done; ++j) drawn_straight += out[std::size_t(j)] == nullptr;
+            const int group = k->lanes / 2;
+            if (done < m) {
+              // It stopped at the start of a group, and that group holds a rejected triangle.
+              EXPECT_EQ(done % group, 0) << k->isa;
+              bool rejected = false;
+              for (int j = i + done; j < std::min(i + m, i + done + group); ++j) rejected |= want[std::size_t(j)] == nullptr;
+              EXPECT_TRUE(rejected) << k->isa << " stopped without cause";
+            }
+            i += done;
+            if (done < m) {
+              ++stopped;
+              if (want[std::size_t(i)]) {
+                out[std::size_t(i)] = want[std::size_t(i)];
+                k->raster_triangle(*want[std::size_t(i)], st.raster, tile_a, ka, i + 1);
+              }
+              ++i;
+            }
+          }
+          const std::string what = std::string(k->isa) + " mode " + std::to_string(mode) + " " + std::to_string(W) +
+                                   "x" + std::to_string(H) + " tile " + std::to_string(tx) + "," + std::to_string(ty);
+          ASSERT_EQ(win_a, win_b) << what;
+          for (std::int32_t w : win_a) {
+            if (w == 0) continue;
+            const TriangleSetup* got = out[std::size_t(w - 1)];
+            ASSERT_NE(got, nullptr) << what << ": a winner without its setup";
+            expect_same_setup(*want[std::size_t(w - 1)], *got, what + " winner " + std::to_string(w));
+            ++winners_checked;
+          }
+        }
+      const std::string what = std::string(k->isa) + " mode " + std::to_string(mode) + " " + std::to_string(W) + "x" +
+                               std::to_string(H);
+      ASSERT_EQ(0, std::memcmp(color_a.data(), color_b.data(), color_a.size())) << what;
+      ASSERT_EQ(0, std::memcmp(depth_a.data(), depth_b.data(), depth_a.size() * sizeof(float))) << what;
+      EXPECT_NE(std::count(depth_a.begin(), depth_a.end(), 1.0f), std::ptrdiff_t(depth_a.size())) << what;
+      if (mode != 4 && mode != 3) {
+        EXPECT_NE(std::count(color_a.begin(), color_a.end(), 0), std::ptrdiff_t(color_a.size())) << what;
+      }
+    }
+  }
+  EXPECT_GT(drawn_straight, 5000);
+  EXPECT_GT(stopped, 20);
+  EXPECT_GT(winners_checked, 1000);
+}
+
 // Vertex transform: random matrices, positions (xyz and xyzw), per-vertex and constant normals,
 // each normal mode, counts that are not multiples of any lane count; the results must be GLM's
 // (and vertex.cpp's normal handling), bit for bit.
