@@ -81,6 +81,17 @@ void transform_vertices(const KernelVertexIn& in, std::size_t first, int count, 
     vi lane = lane_index_i() + j;
     lane = select_i(lane < count, lane, splat_i(count - 1));
     const float* pos = in.positions + first * std::size_t(ps);
+    // The arrays stream from memory, and gathers get little help from the hardware prefetcher:
+    // fetch a few blocks ahead (prefetches past the end are harmless).
+    {
+      constexpr int kAheadVertices = 4 * kLanes;
+      const char* pa = reinterpret_cast<const char*>(pos + std::size_t(j + kAheadVertices) * std::size_t(ps));
+      for (int b = 0; b < kLanes * ps * 4; b += 64) __builtin_prefetch(pa + b);
+      if (in.normals) {
+        const char* na = reinterpret_cast<const char*>(in.normals + (first + std::size_t(j + kAheadVertices)) * 3);
+        for (int b = 0; b < kLanes * 12; b += 64) __builtin_prefetch(na + b);
+      }
+    }
     const vf x = gather(pos, lane * ps), y = gather(pos + 1, lane * ps), z = gather(pos + 2, lane * ps);
     const vf w = ps == 4 ? gather(pos + 3, lane * ps) : splat(1.0f);
     // GLM's mat4 * vec4: (m0 x + m1 y) + (m2 z + m3 w), column by column.
