@@ -6,6 +6,7 @@
 // lines and points are set up at draw time and binned as setups.
 #pragma once
 
+#include "kernels/kernels.hpp"
 #include "setup/setup.hpp"
 
 #include <cstdint>
@@ -65,6 +66,12 @@ public:
     }
     add_spanning(draw, i0, i1, i2, tx0, ty0, tx1, ty1);
   }
+  // A triangle of draw slot `draw` inside tile `tile` (bin_triangles' kBinOneTile).
+  void add_to_tile(std::int32_t tile, std::uint32_t draw, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+    bins_[std::size_t(tile)].push_back(BinEntry{draw, {i0, i1, i2}});
+    ++entries_;
+  }
+  int cols() const { return cols_; }
   // Appends the entries `other` (same grid) holds for one tile.
   void append(int tile, const TileBins& other);
   int tile_count() const { return cols_ * rows_; }
@@ -80,5 +87,51 @@ private:
   std::vector<std::vector<BinEntry>> bins_;
   std::vector<const DrawState*> draws_;
 };
+
+// What the bin_triangles kernel reads of a draw: its outcodes and window X, Y, the raster
+// rectangle, facing and culling (from `st`), the tile grid of `bins`.
+inline KernelBinIn bin_kernel_input(const DrawState& st, const std::uint32_t* indices, const std::uint32_t* codes,
+                                    const std::int32_t* xy, std::uint32_t vertex_count, bool check_range,
+                                    int tile_cols, int max_binned_tiles) {
+  KernelBinIn in{};
+  in.indices = indices;
+  in.codes = codes;
+  in.xy = xy;
+  in.vertex_count = vertex_count;
+  in.check_range = check_range ? 1 : 0;
+  in.rx0 = st.raster_rect.x;
+  in.ry0 = st.raster_rect.y;
+  in.rx1 = st.raster_rect.x + st.raster_rect.width;
+  in.ry1 = st.raster_rect.y + st.raster_rect.height;
+  in.front_is_ccw = st.front_is_ccw ? 1 : 0;
+  in.cull_front = st.cull_front ? 1 : 0;
+  in.cull_back = st.cull_back ? 1 : 0;
+  in.tile_shift = kTileShift;
+  in.tile_cols = tile_cols;
+  in.max_binned_tiles = max_binned_tiles;
+  return in;
+}
+
+// Binning's decision for triangle (i0, i1, i2), one at a time: the scalar reference of the
+// bin_triangles kernel, and what binning does where the kernel does not apply. `bounds` (x0,
+// y0, x1, y1) and `tile` are set where the kind needs them (kBinOneTile to kBinSetupNow).
+inline BinKind classify_triangle(const DrawState& st, const KernelBinIn& in, std::uint32_t i0, std::uint32_t i1,
+                                 std::uint32_t i2, TriangleBounds& bounds, std::int32_t& tile) {
+  if (in.check_range && (i0 >= in.vertex_count || i1 >= in.vertex_count || i2 >= in.vertex_count))
+    return kBinOutOfRange;
+  const std::uint32_t o0 = in.codes[i0], o1 = in.codes[i1], o2 = in.codes[i2];
+  if ((o0 | o1 | o2) & 0x80000000u) return kBinDropped;
+  if (o0 & o1 & o2) return kBinOutside;
+  if (o0 | o1 | o2) return kBinClip;
+  auto window = [&](std::uint32_t i) { return WindowVertex{in.xy[2 * i], in.xy[2 * i + 1], 0.0f, 0.0f}; };
+  std::uint64_t culled = 0;
+  if (!triangle_bounds(st, window(i0), window(i1), window(i2), bounds, culled)) return culled ? kBinCulled : kBinNoPixel;
+  // Bounds are inside the raster rectangle, so not negative: shifts divide.
+  const int tx0 = bounds.x0 >> kTileShift, tx1 = (bounds.x1 - 1) >> kTileShift;
+  const int ty0 = bounds.y0 >> kTileShift, ty1 = (bounds.y1 - 1) >> kTileShift;
+  tile = ty0 * in.tile_cols + tx0;
+  if (tx0 == tx1 && ty0 == ty1) return kBinOneTile;
+  return (tx1 - tx0 + 1) * (ty1 - ty0 + 1) <= in.max_binned_tiles ? kBinFewTiles : kBinSetupNow;
+}
 
 }  // namespace shade::detail

@@ -70,14 +70,48 @@ using TransformVerticesFn = void (*)(const KernelVertexIn& in, std::size_t first
 
 // window_vertices: for `count` vertex records (`stride` floats, the clip position first), the
 // outcode against the 7 clip planes (0x80000000 for a non-finite position) and, where it is 0,
-// the window position (setup.hpp's WindowVertex) at the start of its setup record.
+// the window position (setup.hpp's WindowVertex) at the start of its setup record, and its
+// snapped X, Y in `xy` (two int32 a vertex, for binning: a quarter of a record's bytes; written
+// for every vertex, meaningful where the outcode is 0).
 struct KernelWindowIn {
   float planes[7][5];  // clip.hpp's ClipPlanes: p.x, p.y, p.z, p.w, d
   float vx, vy, vw, vh;
   float depth_near, depth_far;
 };
 using WindowVerticesFn = void (*)(const KernelWindowIn& in, const float* vertices, int stride, int count,
-                                  std::uint32_t* codes, float* records, int record_stride);
+                                  std::uint32_t* codes, float* records, int record_stride, std::int32_t* xy);
+
+// bin_triangles: binning's decisions for `count` triangles of a triangle list from `first`
+// (bin/bin.hpp's classify_triangle() for each, which the tests hold it to): a BinKind per
+// triangle, its pixel bounds [x0, x1) x [y0, y1) and, for kBinOneTile, the tile's index.
+// Requires vertex_count < 2^30 (int32 gather offsets).
+enum BinKind : std::int32_t {
+  kBinOneTile = 0,     // unclipped, inside one tile: binned there, set up in the tile
+  kBinFewTiles = 1,    // unclipped, at most max_binned_tiles tiles: binned in each
+  kBinSetupNow = 2,    // unclipped, more tiles: set up once at draw time
+  kBinNoPixel = 3,     // its bounds hold no pixel centre of the raster rectangle: dropped
+  kBinCulled = 4,      // zero area or culled by facing: dropped and counted as culled
+  kBinClip = 5,        // a vertex outside the clip volume: clipped
+  kBinOutside = 6,     // all vertices outside one clip plane: dropped
+  kBinDropped = 7,     // a vertex position is not finite: dropped and counted
+  kBinOutOfRange = 8,  // an index is not below vertex_count (when check_range)
+};
+struct KernelBinIn {
+  const std::uint32_t* indices;  // 3 per triangle
+  const std::uint32_t* codes;    // the vertices' outcodes (0x80000000: not finite)
+  const std::int32_t* xy;        // the vertices' snapped window X, Y (window_vertices)
+  std::uint32_t vertex_count;
+  std::int32_t check_range;
+  std::int32_t rx0, ry0, rx1, ry1;  // the raster rectangle [rx0, rx1) x [ry0, ry1)
+  std::int32_t front_is_ccw, cull_front, cull_back;
+  std::int32_t tile_shift, tile_cols, max_binned_tiles;
+};
+struct KernelBinOut {
+  std::int32_t* kind;
+  std::int32_t* tile;
+  std::int32_t* bounds[4];  // x0, y0, x1, y1
+};
+using BinTrianglesFn = void (*)(const KernelBinIn& in, std::size_t first, int count, const KernelBinOut& out);
 
 struct TriangleSetup;  // setup/setup.hpp; kernels read its data members only
 struct DrawState;
@@ -147,6 +181,7 @@ struct Kernels {
   RasterTriangleFn raster_triangle;
   SetupTrianglesFn setup_triangles;
   DrawTrianglesFn draw_triangles;
+  BinTrianglesFn bin_triangles;
   TransformVerticesFn transform_vertices;
   WindowVerticesFn window_vertices;
 };

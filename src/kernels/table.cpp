@@ -9,10 +9,11 @@ namespace SHADE_ISA {
 void light_points(const KernelLighting&, const KernelSurface&, int, const KernelOutput&);
 void raster_triangle(const TriangleSetup&, const KernelRasterState&, const KernelTile&, const KernelTarget&, std::int32_t);
 int setup_triangles(const DrawState&, const std::uint32_t*, std::size_t, int, FrameArena&, const TriangleSetup**);
+void bin_triangles(const KernelBinIn&, std::size_t, int, const KernelBinOut&);
 int draw_triangles(const DrawState&, const std::uint32_t*, int, FrameArena&, const KernelTile&, const KernelTarget&,
                    std::int32_t, const TriangleSetup**);
 void transform_vertices(const KernelVertexIn&, std::size_t, int, const KernelVertexOut&);
-void window_vertices(const KernelWindowIn&, const float*, int, int, std::uint32_t*, float*, int);
+void window_vertices(const KernelWindowIn&, const float*, int, int, std::uint32_t*, float*, int, std::int32_t*);
 #if defined(__AVX512F__)
 constexpr int kTableLanes = 16;
 #elif defined(__AVX__)
@@ -24,6 +25,6 @@ constexpr int kTableLanes = 4;
 
 extern const Kernels SHADE_CAT(kernels_, SHADE_ISA);
 const Kernels SHADE_CAT(kernels_, SHADE_ISA) = {SHADE_ISA_NAME, SHADE_ISA::kTableLanes, &SHADE_ISA::light_points,
-                                                 &SHADE_ISA::raster_triangle, &SHADE_ISA::setup_triangles, &SHADE_ISA::draw_triangles,
+                                                 &SHADE_ISA::raster_triangle, &SHADE_ISA::setup_triangles, &SHADE_ISA::draw_triangles, &SHADE_ISA::bin_triangles,
                                                  &SHADE_ISA::transform_vertices, &SHADE_ISA::window_vertices};
 }  // namespace shade::detail

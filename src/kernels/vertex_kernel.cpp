@@ -129,7 +129,7 @@ void transform_vertices(const KernelVertexIn& in, std::size_t first, int count, 
 }
 
 void window_vertices(const KernelWindowIn& in, const float* vertices, int stride, int count, std::uint32_t* codes,
-                     float* records, int record_stride) {
+                     float* records, int record_stride, std::int32_t* xy) {
   const double vx = in.vx, vy = in.vy, vw = in.vw, vh = in.vh;
   const double n = in.depth_near, f = in.depth_far;
   for (int j = 0; j < count; j += kD) {
@@ -156,12 +156,26 @@ void window_vertices(const KernelWindowIn& in, const float* vertices, int stride
     const vih X = snap(x), Y = snap(y);
     const vfh zf = __builtin_convertvector(z, vfh), wf = __builtin_convertvector(inv_w, vfh);
     const int m = count - j < kD ? count - j : kD;
+    if (m == kD) {
+      // X and Y interleaved, kD vertices at once.
+      std::int32_t pairs[2 * kD];
+      for (int i = 0; i < kD; ++i) {
+        pairs[2 * i] = X[i];
+        pairs[2 * i + 1] = Y[i];
+      }
+      std::memcpy(xy + 2 * j, pairs, sizeof pairs);
+    } else {
+      for (int i = 0; i < m; ++i) {
+        xy[2 * (j + i)] = X[i];
+        xy[2 * (j + i) + 1] = Y[i];
+      }
+    }
     for (int i = 0; i < m; ++i) {
       codes[j + i] = std::uint32_t(code[i]);
       if (code[i] != 0) continue;  // no record: its triangles are clipped
       float* rec = records + std::size_t(j + i) * std::size_t(record_stride);
-      const std::int32_t xy[2] = {X[i], Y[i]};
-      std::memcpy(rec, xy, sizeof xy);
+      const std::int32_t pos[2] = {X[i], Y[i]};
+      std::memcpy(rec, pos, sizeof pos);
       rec[2] = zf[i];
       rec[3] = wf[i];
     }

@@ -369,6 +369,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
   std::uint32_t* codes = arena.allocate_array<std::uint32_t>(n);
   const int rstride = record_stride_for(st.layout.count);
   float* records = static_cast<float*>(arena.allocate(n * std::size_t(rstride) * sizeof(float), 64));
+  std::int32_t* xy = arena.allocate_array<std::int32_t>(2 * n);
   const ClipPlanes planes = make_clip_planes(st.vx, st.vy, st.vw, st.vh, fb.width(), fb.height());
   const NormalTransform nt = make_normal_transform(c.eye_from_object);
   const int chunks = int((n + kVertexChunk - 1) / kVertexChunk);
@@ -383,7 +384,7 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
     // (a vertex outside has none: its triangles are clipped): window_vertices is outcode()
     // and window_vertex() to the bit.
     float* rec0 = records + first * std::size_t(rstride);
-    kern.window_vertices(win, out, stride, int(m), codes + first, rec0, rstride);
+    kern.window_vertices(win, out, stride, int(m), codes + first, rec0, rstride, xy + 2 * first);
     for (std::size_t k = 0; k < m; ++k)
       if (codes[first + k] == 0)
         std::memcpy(rec0 + k * std::size_t(rstride) + 4, out + k * std::size_t(stride) + 4,
@@ -452,56 +453,88 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
       else
         in_order.push_back(t);
     };
-    // The window positions and outcodes of triangles a few ahead are fetched while this one is
-    // binned (indices reach anywhere in the vertex arrays).
-    constexpr std::size_t kAhead = 8;
-    for (std::size_t t = first; t < last; ++t) {
-      if (t + kAhead < last) {
-        for (std::size_t j = 0; j < 3; ++j) {
-          const std::uint32_t ahead = index(3 * (t + kAhead) + j);
-          __builtin_prefetch(codes + ahead);
-          __builtin_prefetch(records + std::size_t(ahead) * std::size_t(rstride));
-        }
-      }
-      const std::size_t p = 3 * t;
-      const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
-      if (parallel_binning && (i0 >= n || i1 >= n || i2 >= n)) {
-        out_of_range = true;
-        continue;
-      }
-      const std::uint32_t o0 = codes[i0], o1 = codes[i1], o2 = codes[i2];
-      if ((o0 | o1 | o2) & kNonFinite) {
-        ++counts.triangles_dropped;
-        continue;
-      }
-      if (o0 & o1 & o2) continue;  // entirely outside one plane
-      if ((o0 | o1 | o2) == 0) {
-        if (out) {
-          TriangleBounds b;
-          if (!triangle_bounds(st, window(i0), window(i1), window(i2), b, counts.triangles_culled)) continue;
-          // Bounds are inside the raster rectangle, so not negative: shifts divide.
-          const int tiles = (((b.x1 - 1) >> kTileShift) - (b.x0 >> kTileShift) + 1) *
-                            (((b.y1 - 1) >> kTileShift) - (b.y0 >> kTileShift) + 1);
-          if (tiles <= kDeferredSetupTiles) {
-            ++counts.triangles_drawn;
-            out->add(draw_slot, i0, i1, i2, b);
-            continue;
+    // Binning's decisions a block of triangles at a time: from the bin_triangles kernel for
+    // the tiled back end's indexed draws, else one by one (classify_triangle, the kernel's
+    // reference). The kernel's gathers take int32 offsets.
+    const KernelBinIn bin_in = bin_kernel_input(st, c.indices.empty() ? nullptr : c.indices.data(), codes, xy,
+                                                std::uint32_t(std::min<std::size_t>(n, 0xffffffffu)), parallel_binning,
+                                                out ? out->cols() : 0, kDeferredSetupTiles);
+    const bool use_kernel = out && !c.indices.empty() && n < (std::size_t(1) << 30);
+    constexpr int kBinBlock = 256;
+    alignas(64) std::int32_t kind[kBinBlock], tile[kBinBlock], bounds[4][kBinBlock];
+    for (std::size_t t0 = first; t0 < last; t0 += kBinBlock) {
+      const int m = int(std::min<std::size_t>(kBinBlock, last - t0));
+      if (use_kernel) {
+        kern.bin_triangles(bin_in, t0, m, KernelBinOut{kind, tile, {bounds[0], bounds[1], bounds[2], bounds[3]}});
+      } else {
+        // The window positions and outcodes of triangles a few ahead are fetched while this
+        // one is classified (indices reach anywhere in the vertex arrays).
+        constexpr std::size_t kAhead = 8;
+        for (int k = 0; k < m; ++k) {
+          const std::size_t t = t0 + std::size_t(k);
+          if (t + kAhead < last) {
+            for (std::size_t j = 0; j < 3; ++j) {
+              const std::uint32_t ahead = index(3 * (t + kAhead) + j);
+              if (ahead < n) {
+                __builtin_prefetch(codes + ahead);
+                __builtin_prefetch(xy + 2 * std::size_t(ahead));
+              }
+            }
           }
+          TriangleBounds b{};
+          kind[k] = classify_triangle(st, bin_in, index(3 * t), index(3 * t + 1), index(3 * t + 2), b, tile[k]);
+          bounds[0][k] = b.x0;
+          bounds[1][k] = b.y0;
+          bounds[2][k] = b.x1;
+          bounds[3][k] = b.y1;
         }
-        if (const TriangleSetup* tri = setup_triangle(a, st, window(i0), window(i1), window(i2), vertex(i0), vertex(i1),
-                                                      vertex(i2), vertex(i2), counts.triangles_culled))
-          emit_setup(tri);
-        continue;
       }
-      const float* v0 = vertex(i0);
-      const float* v1 = vertex(i1);
-      const float* v2 = vertex(i2);
-      ++counts.triangles_clipped;
-      const int m = clip_triangle(planes, o0 | o1 | o2, v0, v1, v2, stride, cpoly, cscratch);
-      for (int k = 1; k + 1 < m; ++k) {
-        if (const TriangleSetup* tri = setup_triangle(a, st, cpoly, cpoly + k * stride, cpoly + (k + 1) * stride, v2,
-                                                      counts.triangles_culled))
-          emit_setup(tri);
+      for (int k = 0; k < m; ++k) {
+        const std::size_t p = 3 * (t0 + std::size_t(k));
+        const std::uint32_t i0 = index(p), i1 = index(p + 1), i2 = index(p + 2);
+        switch (kind[k]) {
+          case kBinOneTile:
+            if (out) {
+              ++counts.triangles_drawn;
+              out->add_to_tile(tile[k], draw_slot, i0, i1, i2);
+              break;
+            }
+            [[fallthrough]];
+          case kBinFewTiles:
+            if (out) {
+              ++counts.triangles_drawn;
+              TriangleBounds b{};
+              b.x0 = bounds[0][k];
+              b.y0 = bounds[1][k];
+              b.x1 = bounds[2][k];
+              b.y1 = bounds[3][k];
+              out->add(draw_slot, i0, i1, i2, b);
+              break;
+            }
+            [[fallthrough]];
+          case kBinSetupNow:
+            if (const TriangleSetup* tri = setup_triangle(a, st, window(i0), window(i1), window(i2), vertex(i0),
+                                                          vertex(i1), vertex(i2), vertex(i2), counts.triangles_culled))
+              emit_setup(tri);
+            break;
+          case kBinCulled: ++counts.triangles_culled; break;
+          case kBinDropped: ++counts.triangles_dropped; break;
+          case kBinOutOfRange: out_of_range = true; break;
+          case kBinClip: {
+            const float* v0 = vertex(i0);
+            const float* v1 = vertex(i1);
+            const float* v2 = vertex(i2);
+            ++counts.triangles_clipped;
+            const int mc = clip_triangle(planes, codes[i0] | codes[i1] | codes[i2], v0, v1, v2, stride, cpoly, cscratch);
+            for (int q = 1; q + 1 < mc; ++q) {
+              if (const TriangleSetup* tri = setup_triangle(a, st, cpoly, cpoly + q * stride, cpoly + (q + 1) * stride,
+                                                            v2, counts.triangles_culled))
+                emit_setup(tri);
+            }
+            break;
+          }
+          default: break;  // kBinNoPixel, kBinOutside
+        }
       }
     }
   };

@@ -3,6 +3,7 @@
 // raster_triangle against the scalar tiled rasterizer (coverage, depth and colour identical),
 // setup_triangles against setup_triangle (every field of every setup identical), and the
 // vertex kernels against GLM's transforms, outcode() and window_vertex() (every bit).
+#include "bin/bin.hpp"
 #include "clip/clip.hpp"
 #include "core/arena.hpp"
 #include "framebuffer/framebuffer_view.hpp"
@@ -482,6 +483,92 @@ TEST(Kernels, DrawTrianglesMatchesSetupAndRasterOneByOne) {
   EXPECT_GT(winners_checked, 1000);
 }
 
+// Binning: random triangles of a triangle list through bin_triangles (each ISA) and through
+// classify_triangle one by one; the kind of every triangle must agree, and the bounds and tile
+// where binning uses them. Indices out of range (checked or not), non-finite and clipped
+// vertices, zero areas, both windings, culling of either face, triangles in one tile, across a
+// few and across many, bounds clamped by a raster rectangle smaller than the framebuffer,
+// window positions out in the guard band, counts and starts that are not multiples of a vector.
+TEST(Kernels, BinTrianglesMatchesClassifyTriangle) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  int compared = 0;
+  int seen[9] = {};
+  for (const Kernels* k : available()) {
+    for (int variant = 0; variant < 6; ++variant) {
+      DrawState st;
+      const int W = variant % 2 ? 1024 : 333, H = variant % 2 ? 768 : 250;
+      st.raster_rect = variant == 2 ? Rect{20, 10, 200, 170} : Rect{0, 0, W, H};
+      st.front_is_ccw = variant != 3;
+      st.cull_back = variant == 4;
+      st.cull_front = variant == 5;
+      const std::uint32_t n = 500;
+      std::vector<std::uint32_t> codes(n);
+      std::vector<std::int32_t> xy(2 * n);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const float r = u01(rng);
+        codes[i] = r < 0.03f ? 0x80000000u : r < 0.1f ? (1u << (i % 7)) : 0u;
+        // Clusters: small triangles from neighbouring indices, some far out in the guard band.
+        const float cx = (i / 8) % 2 ? u01(rng) : float((i / 8) % 13) / 13.0f;
+        const float cy = (i / 8) % 3 ? u01(rng) : float((i / 8) % 11) / 11.0f;
+        const float spread = i % 11 == 0 ? 3.0f : i % 5 == 0 ? 0.3f : 0.01f;
+        xy[2 * i] = std::int32_t(((cx + spread * (u01(rng) - 0.5f)) * float(W)) * 256.0f);
+        xy[2 * i + 1] = std::int32_t(((cy + spread * (u01(rng) - 0.5f)) * float(H)) * 256.0f);
+      }
+      std::vector<std::uint32_t> indices;
+      std::uniform_int_distribution<std::uint32_t> near(0, 7), any(0, n - 1);
+      for (int t = 0; t < 700; ++t) {
+        const std::uint32_t a = any(rng);
+        std::uint32_t b = t % 4 ? std::min(n - 1, (a & ~7u) + near(rng)) : any(rng);
+        std::uint32_t c = t % 4 ? std::min(n - 1, (a & ~7u) + near(rng)) : any(rng);
+        if (t % 41 == 0) b = a;                  // zero area
+        if (t % 53 == 0) c = n + std::uint32_t(t);  // out of range
+        if (t % 97 == 0) c = 0xffffffffu;
+        indices.insert(indices.end(), {a, b, c});
+      }
+      const int tri = int(indices.size() / 3);
+      for (const bool check : {true, false}) {
+        if (!check) {  // without the check, every index must be in range
+          for (std::uint32_t& i : indices) i %= n;
+        }
+        const int cols = (W + kTileSize - 1) / kTileSize;
+        const KernelBinIn in = bin_kernel_input(st, indices.data(), codes.data(), xy.data(), n, check, cols, 4);
+        const std::size_t first = std::size_t(variant % 3);
+        const int count = tri - int(first) - variant;
+        std::vector<std::int32_t> kind(std::size_t(count), -1), tile(std::size_t(count), -1);
+        std::vector<std::int32_t> bounds[4];
+        for (auto& b : bounds) b.assign(std::size_t(count), -1);
+        k->bin_triangles(in, first, count,
+                         KernelBinOut{kind.data(), tile.data(), {bounds[0].data(), bounds[1].data(), bounds[2].data(),
+                                                                 bounds[3].data()}});
+        for (int i = 0; i < count; ++i) {
+          const std::size_t t = first + std::size_t(i);
+          TriangleBounds b{};
+          std::int32_t want_tile = -1;
+          const BinKind want =
+              classify_triangle(st, in, indices[3 * t], indices[3 * t + 1], indices[3 * t + 2], b, want_tile);
+          const std::string what = std::string(k->isa) + " variant " + std::to_string(variant) + " triangle " +
+                                   std::to_string(t) + (check ? " checked" : "");
+          ASSERT_EQ(kind[std::size_t(i)], want) << what;
+          ++seen[want];
+          ++compared;
+          if (want == kBinOneTile) {
+            EXPECT_EQ(tile[std::size_t(i)], want_tile) << what;
+          }
+          if (want == kBinOneTile || want == kBinFewTiles || want == kBinSetupNow) {
+            EXPECT_EQ(std::tie(bounds[0][std::size_t(i)], bounds[1][std::size_t(i)], bounds[2][std::size_t(i)],
+                               bounds[3][std::size_t(i)]),
+                      std::tie(b.x0, b.y0, b.x1, b.y1))
+                << what;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 5000);
+  for (int kind = 0; kind < 9; ++kind) EXPECT_GT(seen[kind], 5) << "kind " << kind << " never came up";
+}
+
 // Vertex transform: random matrices, positions (xyz and xyzw), per-vertex and constant normals,
 // each normal mode, counts that are not multiples of any lane count; the results must be GLM's
 // (and vertex.cpp's normal handling), bit for bit.
@@ -580,7 +667,8 @@ TEST(Kernels, WindowVerticesIsOutcodeAndWindowVertexToTheBit) {
       }
       std::vector<std::uint32_t> codes(std::size_t(count), 0xdeadbeefu);
       std::vector<float> records(std::size_t(count * rstride), -1.0f);
-      k->window_vertices(in, verts.data(), stride, count, codes.data(), records.data(), rstride);
+      std::vector<std::int32_t> xy(std::size_t(2 * count), -1);
+      k->window_vertices(in, verts.data(), stride, count, codes.data(), records.data(), rstride, xy.data());
       for (int i = 0; i < count; ++i) {
         const float* v = verts.data() + i * stride;
         const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
@@ -592,6 +680,8 @@ TEST(Kernels, WindowVerticesIsOutcodeAndWindowVertexToTheBit) {
         const WindowVertex w = window_vertex(st, v), got = record_window(records.data() + i * rstride);
         EXPECT_EQ(got.X, w.X) << what;
         EXPECT_EQ(got.Y, w.Y) << what;
+        EXPECT_EQ(xy[std::size_t(2 * i)], w.X) << what;
+        EXPECT_EQ(xy[std::size_t(2 * i + 1)], w.Y) << what;
         EXPECT_EQ(0, std::memcmp(&got.z, &w.z, sizeof w.z)) << what;
         EXPECT_EQ(0, std::memcmp(&got.inv_w, &w.inv_w, sizeof w.inv_w)) << what;
       }
