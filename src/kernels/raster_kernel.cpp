@@ -123,7 +123,9 @@ template <int BW> inline vi block_row() {
 // lanes `mask` through the depth test, then their colour (or winner). Rows past `rows` are
 // neither read nor written. Only in a tile narrower than a block (the last tile column of a
 // narrow framebuffer) can lanes fall outside the framebuffer; those blocks go lane by lane.
-template <int BW, class Tri>
+// `OneBlock`: the one-block path's own copy (one call site, so that the compiler inlines it
+// there; shared with the stepping loop, it stays out of line).
+template <int BW, class Tri, bool OneBlock = false>
 inline void shade_block(Tri& t, const KernelRasterState& rs, const KernelTile& tile, const KernelTarget& target,
                         vi mask, std::int32_t bx, std::int32_t y, int rows) {
   const vi col = block_col<BW>(), row = block_row<BW>();
@@ -201,8 +203,8 @@ inline void shade_block(Tri& t, const KernelRasterState& rs, const KernelTile& t
 // starts at its first pixel (unaligned loads), but never reaches past the tile's right edge into
 // the next tile, which another thread owns: the last block of a row moves left to end at the
 // tile's edge and masks the lanes the block before it drew.
-template <int BW>
-void raster_blocks(FromSetup& t, const KernelRasterState& rs, const KernelTile& tile, const KernelTarget& target,
+template <int BW, class Tri>
+void raster_blocks(Tri& t, const KernelRasterState& rs, const KernelTile& tile, const KernelTarget& target,
                    const ActiveEdges& ed, const Span& sp) {
   constexpr int BH = kLanes / BW;
   const vi col = block_col<BW>(), row = block_row<BW>();
@@ -255,8 +257,46 @@ inline bool tiny_triangle(Tri& t, const std::int32_t* c, const std::int32_t* a, 
   const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
   vi mask = (px >= sp.rx0) & (px < sp.rx1) & (py < sp.ry1);
   for (int k = 0; k < 3; ++k) mask &= (c[k] + a[k] * px + b[k] * py) > 0;
-  if (any(mask)) shade_block<TW>(t, rs, tile, target, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
+  if (any(mask)) shade_block<TW, Tri, true>(t, rs, tile, target, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
   return true;
+}
+
+// The rectangle through the block shape with the fewest blocks (ties: the wider).
+template <class Tri>
+inline void raster_edges(Tri& t, const ActiveEdges& ed, const Span& sp, const KernelRasterState& rs,
+                         const KernelTile& tile, const KernelTarget& target) {
+  const int w = sp.rx1 - sp.rx0, h = sp.ry1 - sp.ry0;
+#if defined(__AVX512F__)
+  const int b16 = blocks(w, h, 16), b8 = blocks(w, h, 8), b4 = blocks(w, h, 4);
+  if (b16 <= b8 && b16 <= b4) return raster_blocks<16>(t, rs, tile, target, ed, sp);
+  if (b8 <= b4) return raster_blocks<8>(t, rs, tile, target, ed, sp);
+  return raster_blocks<4>(t, rs, tile, target, ed, sp);
+#elif defined(__AVX__)
+  if (blocks(w, h, 8) <= blocks(w, h, 4)) return raster_blocks<8>(t, rs, tile, target, ed, sp);
+  return raster_blocks<4>(t, rs, tile, target, ed, sp);
+#else
+  (void)w;
+  (void)h;
+  return raster_blocks<kLanes>(t, rs, tile, target, ed, sp);
+#endif
+}
+
+// A triangle whose edge coefficients fit int32 (see tiny_triangle): all three edges, in int32
+// from the start (its edge values at any pixel of the framebuffer fit), without the int64
+// analysis of raster_triangle(). Not inlined: the callers' inlining budget is kept for the
+// one-block path of tiny triangles, the common case.
+template <class Tri>
+__attribute__((noinline)) void raster_fitting(Tri& t, const std::int32_t* c, const std::int32_t* a, const std::int32_t* b,
+                           const Span& sp, const KernelRasterState& rs, const KernelTile& tile,
+                           const KernelTarget& target) {
+  ActiveEdges ed;
+  ed.count = 3;
+  for (int k = 0; k < 3; ++k) {
+    ed.a[k] = a[k];
+    ed.b[k] = b[k];
+    ed.e0[k] = c[k] + a[k] * sp.rx0 + b[k] * sp.ry0;
+  }
+  raster_edges(t, ed, sp, rs, tile, target);
 }
 
 }  // namespace
@@ -273,22 +313,13 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
             t.a[k] > -(1 << 14) && t.b[k] < (1 << 14) && t.b[k] > -(1 << 14);
   if (fits) {
     const std::int32_t c[3] = {std::int32_t(t.c[0]), std::int32_t(t.c[1]), std::int32_t(t.c[2])};
-    if (tiny_triangle(from, c, t.a, t.b, sp, rs, tile, target)) return;
+    if (!tiny_triangle(from, c, t.a, t.b, sp, rs, tile, target)) raster_fitting(from, c, t.a, t.b, sp, rs, tile, target);
+    return;
   }
 
-  // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped. A
-  // triangle whose edge coefficients fit as above keeps all three, in int32 from the start
-  // (its edge values at any pixel of the framebuffer fit), without the int64 analysis.
+  // Edges that cross the rectangle are stepped in int32; edges it lies inside are dropped.
   ActiveEdges ed;
-  if (fits) {
-    ed.count = 3;
-    for (int k = 0; k < 3; ++k) {
-      ed.a[k] = t.a[k];
-      ed.b[k] = t.b[k];
-      ed.e0[k] = std::int32_t(t.c[k]) + t.a[k] * sp.rx0 + t.b[k] * sp.ry0;
-    }
-  }
-  for (int k = 0; k < 3 && !fits; ++k) {
+  for (int k = 0; k < 3; ++k) {
     const std::int64_t a = t.a[k], b = t.b[k];
     const std::int64_t e0 = t.c[k] + a * sp.rx0 + b * sp.ry0;
     const std::int64_t w = sp.rx1 - 1 - sp.rx0, h = sp.ry1 - 1 - sp.ry0;
@@ -302,23 +333,23 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
     ++ed.count;
   }
 
-  // The block shape with the fewest blocks (ties: the wider).
-  const int w = sp.rx1 - sp.rx0, h = sp.ry1 - sp.ry0;
-#if defined(__AVX512F__)
-  const int b16 = blocks(w, h, 16), b8 = blocks(w, h, 8), b4 = blocks(w, h, 4);
-  if (b16 <= b8 && b16 <= b4) return raster_blocks<16>(from, rs, tile, target, ed, sp);
-  if (b8 <= b4) return raster_blocks<8>(from, rs, tile, target, ed, sp);
-  return raster_blocks<4>(from, rs, tile, target, ed, sp);
-#elif defined(__AVX__)
-  if (blocks(w, h, 8) <= blocks(w, h, 4)) return raster_blocks<8>(from, rs, tile, target, ed, sp);
-  return raster_blocks<4>(from, rs, tile, target, ed, sp);
-#else
-  (void)w;
-  (void)h;
-  return raster_blocks<kLanes>(from, rs, tile, target, ed, sp);
-#endif
+  raster_edges(from, ed, sp, rs, tile, target);
 }
 
+namespace {
+
+// Lane j of a setup in lanes whose edges fit int32 but whose rectangle is larger than one block
+// (out of line: see raster_fitting).
+__attribute__((noinline)) void draw_lane(const DrawState& st, const Lanes& L, int j, std::int32_t id, FrameArena& arena,
+                                         const TriangleSetup** out, Span sp, const KernelTile& tile,
+                                         const KernelTarget& target) {
+  FromLanes from{st, L, j, id, arena, out};
+  const std::int32_t c[3] = {std::int32_t(L.c[0][j]), std::int32_t(L.c[1][j]), std::int32_t(L.c[2][j])};
+  const std::int32_t a[3] = {L.a[0][j], L.a[1][j], L.a[2][j]}, b[3] = {L.b[0][j], L.b[1][j], L.b[2][j]};
+  raster_fitting(from, c, a, b, sp, st.raster, tile, target);
+}
+
+}  // namespace
 
 int draw_triangles(const DrawState& st, const std::uint32_t* indices, int count, FrameArena& arena,
                    const KernelTile& tile, const KernelTarget& target, std::int32_t first_id,
@@ -338,7 +369,8 @@ int draw_triangles(const DrawState& st, const std::uint32_t* indices, int count,
         FromLanes from{st, L, j, first_id + i, arena, out + i};
         const std::int32_t c[3] = {std::int32_t(L.c[0][j]), std::int32_t(L.c[1][j]), std::int32_t(L.c[2][j])};
         const std::int32_t a[3] = {L.a[0][j], L.a[1][j], L.a[2][j]}, b[3] = {L.b[0][j], L.b[1][j], L.b[2][j]};
-        if (tiny_triangle(from, c, a, b, sp, rs, tile, target)) continue;
+        if (!tiny_triangle(from, c, a, b, sp, rs, tile, target)) draw_lane(st, L, j, first_id + i, arena, out + i, sp, tile, target);
+        continue;
       }
       out[i] = materialize(st, L, j, arena);
       raster_triangle(*out[i], rs, tile, target, first_id + i);
