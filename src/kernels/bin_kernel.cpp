@@ -11,23 +11,6 @@ namespace shade::detail::SHADE_ISA {
 
 namespace {
 
-// base[idx[i]] for every lane (idx >= 0).
-inline vi gather_i(const std::int32_t* base, vi idx) {
-#if defined(__AVX512F__)
-  return reinterpret_cast<vi>(_mm512_i32gather_epi32(reinterpret_cast<__m512i>(idx), base, 4));
-#elif defined(__AVX2__)
-  return reinterpret_cast<vi>(_mm256_i32gather_epi32(base, reinterpret_cast<__m256i>(idx), 4));
-#else
-  vi v;
-  for (int i = 0; i < kLanes; ++i) v[i] = base[idx[i]];
-  return v;
-#endif
-}
-
-constexpr int kD = kLanes / 2;
-typedef double vd __attribute__((vector_size(kLanes * 4)));
-typedef std::int32_t vih __attribute__((vector_size(kLanes * 2)));  // kD int32
-
 // The sign of a * b - c * d (int32 lanes below 2^25 in magnitude), exactly, as -1, 0 or 1.
 inline vi sign_of_cross(vi a, vi b, vi c, vi d) {
   vi s;

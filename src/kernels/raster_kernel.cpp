@@ -338,15 +338,22 @@ void raster_triangle(const TriangleSetup& t, const KernelRasterState& rs, const 
 
 namespace {
 
+// Lane j's edge coefficients, where they fit int32 (L.fits[j]).
+struct LaneEdges {
+  std::int32_t c[3], a[3], b[3];
+  LaneEdges(const Lanes& L, int j)
+      : c{std::int32_t(L.c[0][j]), std::int32_t(L.c[1][j]), std::int32_t(L.c[2][j])},
+        a{L.a[0][j], L.a[1][j], L.a[2][j]}, b{L.b[0][j], L.b[1][j], L.b[2][j]} {}
+};
+
 // Lane j of a setup in lanes whose edges fit int32 but whose rectangle is larger than one block
 // (out of line: see raster_fitting).
 __attribute__((noinline)) void draw_lane(const DrawState& st, const Lanes& L, int j, std::int32_t id, FrameArena& arena,
                                          const TriangleSetup** out, Span sp, const KernelTile& tile,
                                          const KernelTarget& target) {
   FromLanes from{st, L, j, id, arena, out};
-  const std::int32_t c[3] = {std::int32_t(L.c[0][j]), std::int32_t(L.c[1][j]), std::int32_t(L.c[2][j])};
-  const std::int32_t a[3] = {L.a[0][j], L.a[1][j], L.a[2][j]}, b[3] = {L.b[0][j], L.b[1][j], L.b[2][j]};
-  raster_fitting(from, c, a, b, sp, st.raster, tile, target);
+  const LaneEdges e(L, j);
+  raster_fitting(from, e.c, e.a, e.b, sp, st.raster, tile, target);
 }
 
 }  // namespace
@@ -367,9 +374,9 @@ int draw_triangles(const DrawState& st, const std::uint32_t* indices, int count,
       if (!span_in_tile(L.bounds[0][j], L.bounds[1][j], L.bounds[2][j], L.bounds[3][j], tile, sp)) continue;
       if (L.fits[j]) {
         FromLanes from{st, L, j, first_id + i, arena, out + i};
-        const std::int32_t c[3] = {std::int32_t(L.c[0][j]), std::int32_t(L.c[1][j]), std::int32_t(L.c[2][j])};
-        const std::int32_t a[3] = {L.a[0][j], L.a[1][j], L.a[2][j]}, b[3] = {L.b[0][j], L.b[1][j], L.b[2][j]};
-        if (!tiny_triangle(from, c, a, b, sp, rs, tile, target)) draw_lane(st, L, j, first_id + i, arena, out + i, sp, tile, target);
+        const LaneEdges e(L, j);
+        if (!tiny_triangle(from, e.c, e.a, e.b, sp, rs, tile, target))
+          draw_lane(st, L, j, first_id + i, arena, out + i, sp, tile, target);
         continue;
       }
       out[i] = materialize(st, L, j, arena);

@@ -23,10 +23,6 @@ namespace shade::detail::SHADE_ISA {
 
 namespace {
 
-constexpr int kD = kLanes / 2;  // doubles a vector
-typedef double vd __attribute__((vector_size(kLanes * 4)));
-typedef std::int64_t vl __attribute__((vector_size(kLanes * 4)));  // masks of vd comparisons
-
 inline vd splat_d(double x) { return vd{} + x; }
 inline vd sel(vl m, vd a, vd b) { return m ? a : b; }
 
@@ -135,8 +131,6 @@ inline bool compute_lanes(const DrawState& st, const std::uint32_t* indices, std
 
   // Results are converted a vector at a time into the small arrays (converting lane by lane
   // would cost a few instructions a field).
-  typedef std::int32_t vih __attribute__((vector_size(kLanes * 2)));  // kD int32
-  typedef float vfh __attribute__((vector_size(kLanes * 2)));         // kD floats
   auto put_i = [](std::int32_t* to, vd v) {
     const vih w = __builtin_convertvector(v, vih);
     std::memcpy(to, &w, sizeof w);

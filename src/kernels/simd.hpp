@@ -30,6 +30,13 @@ constexpr int kLanes = 4;  // one SSE2 / NEON register
 
 typedef float vf __attribute__((vector_size(kLanes * 4)));
 typedef std::int32_t vi __attribute__((vector_size(kLanes * 4)));  // masks: all ones or zero
+// Half as many lanes of twice the width (the exact fixed-point and window arithmetic in double),
+// and kD-lane float and int32 vectors to convert them to and from.
+constexpr int kD = kLanes / 2;
+typedef double vd __attribute__((vector_size(kLanes * 4)));
+typedef std::int64_t vl __attribute__((vector_size(kLanes * 4)));  // masks of vd comparisons
+typedef float vfh __attribute__((vector_size(kLanes * 2)));         // kD floats
+typedef std::int32_t vih __attribute__((vector_size(kLanes * 2)));  // kD int32
 
 inline vf splat(float x) { return vf{} + x; }
 inline vi splat_i(std::int32_t x) { return vi{} + x; }
@@ -44,6 +51,29 @@ inline vi load_i(const std::int32_t* p) {
   return v;
 }
 inline void store(float* p, vf v) { std::memcpy(p, &v, sizeof v); }
+// base[idx[i]] for every lane (idx >= 0).
+inline vf gather(const float* base, vi idx) {
+#if defined(__AVX512F__)
+  return reinterpret_cast<vf>(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), __mmask16(0xffff), reinterpret_cast<__m512i>(idx), base, 4));
+#elif defined(__AVX2__)
+  return reinterpret_cast<vf>(_mm256_i32gather_ps(base, reinterpret_cast<__m256i>(idx), 4));
+#else
+  vf v;
+  for (int i = 0; i < kLanes; ++i) v[i] = base[idx[i]];
+  return v;
+#endif
+}
+inline vi gather_i(const std::int32_t* base, vi idx) {
+#if defined(__AVX512F__)
+  return reinterpret_cast<vi>(_mm512_i32gather_epi32(reinterpret_cast<__m512i>(idx), base, 4));
+#elif defined(__AVX2__)
+  return reinterpret_cast<vi>(_mm256_i32gather_epi32(base, reinterpret_cast<__m256i>(idx), 4));
+#else
+  vi v;
+  for (int i = 0; i < kLanes; ++i) v[i] = base[idx[i]];
+  return v;
+#endif
+}
 inline void store_i(std::int32_t* p, vi v) { std::memcpy(p, &v, sizeof v); }
 inline vf select(vi mask, vf a, vf b) { return mask ? a : b; }
 inline vi select_i(vi mask, vi a, vi b) { return mask ? a : b; }

@@ -11,25 +11,6 @@ namespace shade::detail::SHADE_ISA {
 
 namespace {
 
-// base[idx[i]] for every lane.
-inline vf gather(const float* base, vi idx) {
-#if defined(__AVX512F__)
-  return reinterpret_cast<vf>(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), __mmask16(0xffff), reinterpret_cast<__m512i>(idx), base, 4));
-#elif defined(__AVX2__)
-  return reinterpret_cast<vf>(_mm256_i32gather_ps(base, reinterpret_cast<__m256i>(idx), 4));
-#else
-  vf v;
-  for (int i = 0; i < kLanes; ++i) v[i] = base[idx[i]];
-  return v;
-#endif
-}
-
-constexpr int kD = kLanes / 2;
-typedef double vd __attribute__((vector_size(kLanes * 4)));
-typedef std::int64_t vl __attribute__((vector_size(kLanes * 4)));
-typedef float vfh __attribute__((vector_size(kLanes * 2)));        // kD floats
-typedef std::int32_t vih __attribute__((vector_size(kLanes * 2)));  // kD int32
-
 // Rows of 4 floats (the clip position at the start of each vertex record) as 4 vectors.
 inline void load_clip(const float* const* rows, vfh out[4]) {
 #if defined(__AVX512F__)

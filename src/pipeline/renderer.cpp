@@ -459,12 +459,12 @@ Status Renderer::Impl::draw(Framebuffer& fb, const DrawCall& c) {
     const KernelBinIn bin_in = bin_kernel_input(st, c.indices.empty() ? nullptr : c.indices.data(), codes, xy,
                                                 std::uint32_t(std::min<std::size_t>(n, 0xffffffffu)), parallel_binning,
                                                 out ? out->cols() : 0, kDeferredSetupTiles);
-    const bool use_kernel = out && !c.indices.empty() && n < (std::size_t(1) << 30);
+    const bool kernel_binning = out && !c.indices.empty() && n < (std::size_t(1) << 30);
     constexpr int kBinBlock = 256;
     alignas(64) std::int32_t kind[kBinBlock], tile[kBinBlock], bounds[4][kBinBlock];
     for (std::size_t t0 = first; t0 < last; t0 += kBinBlock) {
       const int m = int(std::min<std::size_t>(kBinBlock, last - t0));
-      if (use_kernel) {
+      if (kernel_binning) {
         kern.bin_triangles(bin_in, t0, m, KernelBinOut{kind, tile, {bounds[0], bounds[1], bounds[2], bounds[3]}});
       } else {
         // The window positions and outcodes of triangles a few ahead are fetched while this

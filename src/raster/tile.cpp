@@ -197,6 +197,15 @@ void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, c
   std::uint64_t culled = 0;  // binning counted these triangles already
   bool pending = false;
   bool winners_clean = false;
+  // Before a kernel draws: the winners cleared once per tile, and whether any may be set.
+  auto kernel_tile = [&]() -> const KernelTile& {
+    if (!winners_clean) {
+      std::memset(s.winners, 0, sizeof s.winners);
+      winners_clean = true;
+    }
+    ktile.winners_live = pending ? 1 : 0;
+    return ktile;
+  };
   // The vertices of entries a few ahead are fetched while this one is drawn: a tile's
   // triangles come from all over their draws' vertex arrays. Entries are set up a batch at a
   // time (kSetupBatch, through the SIMD setup kernel), so fetch past the next batch.
@@ -242,13 +251,8 @@ void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, c
         if (!kept) s.batch_arena.reset();
         FrameArena& setup_arena = kept ? s.arena : s.batch_arena;
         if (st.use_kernel) {
-          if (!winners_clean) {
-            std::memset(s.winners, 0, sizeof s.winners);
-            winners_clean = true;
-          }
-          ktile.winners_live = pending ? 1 : 0;
-          const int drawn = k.draw_triangles(st, indices, int(m), setup_arena, ktile, target, std::int32_t(id + 1),
-                                             s.setups.data() + id);
+          const int drawn = k.draw_triangles(st, indices, int(m), setup_arena, kernel_tile(), target,
+                                             std::int32_t(id + 1), s.setups.data() + id);
           pending |= drawn > 0 && st.raster.mode == kRasterDeferred;
           if (drawn > 0) {
             for (std::size_t j = 1; j < std::size_t(drawn); ++j)
@@ -272,14 +276,9 @@ void rasterize_tile(const std::vector<BinEntry>* const* parts, int part_count, c
       }
       const DrawState& st = *p->state;
       if (p->kind == SetupKind::Triangle && st.use_kernel) {
-        if (!winners_clean) {
-          std::memset(s.winners, 0, sizeof s.winners);
-          winners_clean = true;
-        }
         const auto& t = static_cast<const TriangleSetup&>(*p);
         s.setups[id] = &t;
-        ktile.winners_live = pending ? 1 : 0;
-        k.raster_triangle(t, st.raster, ktile, target, std::int32_t(id + 1));
+        k.raster_triangle(t, st.raster, kernel_tile(), target, std::int32_t(id + 1));
         pending |= st.raster.mode == kRasterDeferred;
         continue;
       }

@@ -228,6 +228,28 @@ void expect_same_setup(const TriangleSetup& a, const TriangleSetup& b, const std
   }
 }
 
+// Setup records of `n` vertices as the renderer makes them, in `storage` (32-byte aligned):
+// clip_of(i, clip) gives vertex i's clip position, its varyings are random in [0, 1); the
+// records become st's.
+template <class ClipOf>
+void make_records(DrawState& st, std::vector<float>& storage, int n, std::mt19937& rng, ClipOf clip_of) {
+  std::uniform_real_distribution<float> c01(0.0f, 1.0f);
+  const int stride = record_stride_for(st.layout.count);
+  storage.assign(std::size_t(n * stride) + 16, 0.0f);
+  float* base = storage.data();
+  while (reinterpret_cast<std::uintptr_t>(base) % 32) ++base;
+  for (int i = 0; i < n; ++i) {
+    float clip[4];
+    clip_of(i, clip);
+    const WindowVertex w = window_vertex(st, clip);
+    float* rec = base + i * stride;
+    std::memcpy(rec, &w, sizeof w);
+    for (int c = 0; c < st.layout.count; ++c) rec[4 + c] = c01(rng);
+  }
+  st.records = base;
+  st.record_stride = stride;
+}
+
 TEST(Kernels, SetupTrianglesMatchesSetupTriangle) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), c01(0.0f, 1.0f);
@@ -261,24 +283,14 @@ TEST(Kernels, SetupTrianglesMatchesSetupTriangle) {
       // Vertices: clip positions (some far out in the guard band when `big`), window
       // positions and records as the renderer makes them.
       const int n = 64;
-      const int stride = record_stride_for(st.layout.count);
-      std::vector<float> records(std::size_t(n * stride) + 16);
-      float* base = records.data();
-      while (reinterpret_cast<std::uintptr_t>(base) % 32) ++base;
-      for (int i = 0; i < n; ++i) {
-        float clip[4];
+      std::vector<float> records;
+      make_records(st, records, n, rng, [&](int, float* clip) {
         clip[3] = 0.5f + c01(rng);
         const float reach = big ? 1.45f : 1.2f;
         clip[0] = reach * u(rng) * clip[3];
         clip[1] = reach * u(rng) * clip[3];
         clip[2] = u(rng) * clip[3];
-        const WindowVertex w = window_vertex(st, clip);
-        float* rec = base + i * stride;
-        std::memcpy(rec, &w, sizeof w);
-        for (int c = 0; c < st.layout.count; ++c) rec[4 + c] = c01(rng);
-      }
-      st.records = base;
-      st.record_stride = stride;
+      });
       FrameArena arena;
       std::uniform_int_distribution<std::uint32_t> pick(0, n - 1);
       for (int batch = 0; batch < 60; ++batch) {
@@ -362,25 +374,17 @@ TEST(Kernels, DrawTrianglesMatchesSetupAndRasterOneByOne) {
       prepare_attributes(st);
       // Vertices in clusters (tiny triangles share them, as in a dense mesh) and some spread out.
       const int n = 600;
-      const int stride = record_stride_for(st.layout.count);
-      std::vector<float> records(std::size_t(n * stride) + 16);
-      float* base = records.data();
-      while (reinterpret_cast<std::uintptr_t>(base) % 32) ++base;
-      for (int i = 0; i < n; ++i) {
-        float clip[4];
+      std::vector<float> records;
+      make_records(st, records, n, rng, [&](int i, float* clip) {
         clip[3] = 0.5f + c01(rng);
         const float cx = u(rng), cy = u(rng);
         const float spread = i % 10 == 0 ? 0.3f : 0.01f;
         clip[0] = (cx + spread * u(rng)) * clip[3];
         clip[1] = (cy + spread * u(rng)) * clip[3];
         clip[2] = u(rng) * 0.9f * clip[3];
-        const WindowVertex w = window_vertex(st, clip);
-        float* rec = base + i * stride;
-        std::memcpy(rec, &w, sizeof w);
-        for (int c = 0; c < st.layout.count; ++c) rec[4 + c] = c01(rng);
-      }
-      st.records = base;
-      st.record_stride = stride;
+      });
+      const float* base = st.records;
+      const int stride = st.record_stride;
       // Triangles: mostly three vertices of one small neighbourhood (found among close ones).
       std::vector<std::uint32_t> tri;
       std::uniform_int_distribution<int> pick(0, n - 1);
