@@ -461,6 +461,169 @@ void raster_blocks(Tri& t, const KernelFragment& rs, const KernelTile& tile, con
   }
 }
 
+// The plain draws, the most common state by far (every benchmark scene): no fragment operation
+// but the depth test (LESS or LEQUAL) with depth writes; a flat or Gouraud colour written to all
+// four channels, or deferred shading's winner; a tile at least a block wide, so that every block
+// lies inside the framebuffer. raster_blocks() and shade_block() read the state from memory at
+// every block (their stores to the depth and colour buffers may alias it, so the compiler reloads
+// it) and branch on it; plain_blocks() holds it in locals and knows it at compile time. The same
+// arithmetic in the same order as shade_block(), so the same bytes (the tests compare them).
+enum PlainShade : int { kPlainFlat = 0, kPlainGouraud = 1, kPlainDeferred = 2 };
+
+// 0 when the draw is not plain in this tile, else 1 + 2 * PlainShade + (LEQUAL ? 1 : 0).
+inline int plain_kind(const KernelFragment& f, const KernelTile& tile) {
+  if (f.ops || f.short_extras || !f.depth_test || !f.depth_write || tile.width < kLanes) return 0;
+  if (f.depth_func != kCompareLess && f.depth_func != kCompareLessEqual) return 0;
+  int shade;
+  if (f.mode == kRasterFlat) shade = kPlainFlat;
+  else if (f.mode == kRasterGouraud) shade = kPlainGouraud;
+  else if (f.mode == kRasterDeferred) shade = kPlainDeferred;
+  else return 0;
+  if (shade != kPlainDeferred && f.color_mask != 0xffffffffu) return 0;
+  return 1 + 2 * shade + (f.depth_func == kCompareLessEqual ? 1 : 0);
+}
+
+// What plain_block() reads, in locals of its caller (registers): the draw's state and the
+// triangle's planes and colour.
+template <int Shade, class Tri> struct PlainState {
+  Tri& t;
+  float depth_min, depth_max;
+  bool clear_winners;
+  float* depth;
+  std::ptrdiff_t depth_stride;
+  std::int32_t* color;
+  std::ptrdiff_t color_stride;
+  std::int32_t* winners;
+  std::int32_t tile_x, tile_y;
+  std::int32_t x0, y0;
+  // Read at the first block that passes the depth test (a quarter of a dense mesh's triangles
+  // cover no pixel, another quarter is hidden): Gouraud's planes and colour attributes, or the
+  // packed flat colour.
+  KernelPlane iw{}, p1{}, p2{};
+  float at[12];
+  std::int32_t flat = 0;
+  bool colored = false;
+  PlainState(Tri& t_, const KernelFragment& rs, const KernelTile& tile, const KernelTarget& target)
+      : t(t_), depth_min(rs.depth_min), depth_max(rs.depth_max),
+        clear_winners(Shade != kPlainDeferred && tile.winners_live), depth(target.depth), depth_stride(target.width),
+        color(reinterpret_cast<std::int32_t*>(target.color)), color_stride(target.color_stride / 4),
+        winners(tile.winners), tile_x(tile.x), tile_y(tile.y), x0(t_.x0()), y0(t_.y0()) {}
+};
+
+// The covered lanes `mask` of the block whose first pixel is (bx, y), `rows` rows of it in the
+// rectangle (fy: the lanes' y - y0): shade_block()'s short path for a plain draw.
+template <int BW, int Shade, bool LessEqual, class Tri>
+inline void plain_block(PlainState<Shade, Tri>& s, vi mask, std::int32_t bx, std::int32_t y, int rows, vf fy,
+                        float* depth_row, std::int32_t* color_row) {
+  const vf fx = to_float(block_col<BW>() + bx - s.x0);
+  float* const dp = depth_row + bx;
+  const KernelPlane zp = s.t.z();
+  const vf z = zp.c + zp.dx * fx + zp.dy * fy;
+  const vf zc = select(z > s.depth_min, select(z < s.depth_max, z, splat(s.depth_max)), splat(s.depth_min));
+  const vf stored = load_rows<BW>(dp, s.depth_stride, rows);
+  if constexpr (LessEqual) mask &= zc <= stored;
+  else mask &= zc < stored;
+  if (!any(mask)) return;
+  store_rows<BW>(dp, s.depth_stride, rows, select(mask, zc, stored));
+  std::int32_t* const win = s.winners + (y - s.tile_y) * kKernelTileSize + (bx - s.tile_x);
+  if constexpr (Shade == kPlainDeferred) {
+    store_rows_i<BW>(win, kKernelTileSize, rows,
+                     select_i(mask, splat_i(s.t.winner()), load_rows_i<BW>(win, kKernelTileSize, rows)));
+    return;
+  }
+  vi rgba;
+  if constexpr (Shade == kPlainFlat) {
+    if (!s.colored) {
+      s.flat = s.t.flat_rgba();
+      s.colored = true;
+    }
+    rgba = splat_i(s.flat);
+  } else {
+    if (!s.colored) {
+      std::memcpy(s.at, s.t.colors(), sizeof s.at);
+      s.iw = s.t.inv_w();
+      s.p1 = s.t.bw1();
+      s.p2 = s.t.bw2();
+      s.colored = true;
+    }
+    const KernelPlane iw = s.iw, p1 = s.p1, p2 = s.p2;
+    const vf r = 1.0f / (iw.c + iw.dx * fx + iw.dy * fy);
+    const vf b1 = (p1.c + p1.dx * fx + p1.dy * fy) * r;
+    const vf b2 = (p2.c + p2.dx * fx + p2.dy * fy) * r;
+    vf c[4];
+    for (int k = 0; k < 4; ++k) c[k] = s.at[3 * k] + b1 * s.at[3 * k + 1] + b2 * s.at[3 * k + 2];
+    rgba = pack_rgba8(c[0], c[1], c[2], c[3]);
+  }
+  if (s.clear_winners)
+    store_rows_i<BW>(win, kKernelTileSize, rows, select_i(mask, splat_i(0), load_rows_i<BW>(win, kKernelTileSize, rows)));
+  std::int32_t* const dst = color_row + bx;
+  store_rows_i<BW>(dst, s.color_stride, rows, select_i(mask, rgba, load_rows_i<BW>(dst, s.color_stride, rows)));
+}
+
+// The rectangle of a triangle whose three edges fit int32 in blocks of BW x (kLanes / BW), as
+// raster_blocks() steps it (the same blocks, the same coverage): an edge's values are stepped
+// from block to block, and a lane is covered when none of (edge - 1) is negative, one sign test.
+template <int BW, int Shade, bool LessEqual, class Tri>
+void plain_blocks(Tri& t, const KernelFragment& rs, const KernelTile& tile, const KernelTarget& target,
+                  const ActiveEdges& ed, const Span& sp) {
+  constexpr int BH = kLanes / BW;
+  const vi col = block_col<BW>(), row = block_row<BW>();
+  PlainState<Shade, Tri> s(t, rs, tile, target);
+  const std::int32_t tile_x1 = tile.x + tile.width;
+  vi row_edge[3], step[3], row_step[3];  // edge - 1 at the row's first block; steps per block and per row
+  for (int k = 0; k < 3; ++k) {
+    row_edge[k] = col * ed.a[k] + row * ed.b[k] + (ed.e0[k] - 1);
+    step[k] = splat_i(ed.a[k] * BW);
+    row_step[k] = splat_i(ed.b[k] * BH);
+  }
+  vi py = row + sp.ry0;
+  float* depth_row = s.depth + s.depth_stride * sp.ry0;
+  std::int32_t* color_row = s.color + s.color_stride * sp.ry0;
+  for (std::int32_t y = sp.ry0; y < sp.ry1; y += BH, py += BH, depth_row += s.depth_stride * BH,
+                    color_row += s.color_stride * BH) {
+    const int rows = sp.ry1 - y < BH ? sp.ry1 - y : BH;
+    const vi rows_out = py >= sp.ry1;
+    const vf fy = to_float(py - s.y0);
+    vi e[3];  // edge - 1 at the block whose first pixel is (x, y)
+    for (int k = 0; k < 3; ++k) {
+      e[k] = row_edge[k];
+      row_edge[k] += row_step[k];
+    }
+    for (std::int32_t x = sp.rx0; x < sp.rx1; x += BW) {
+      std::int32_t bx = x;
+      vi e0 = e[0], e1 = e[1], e2 = e[2];
+      for (int k = 0; k < 3; ++k) e[k] += step[k];
+      if (bx + BW > tile_x1) {  // the row's last block, moved left to end at the tile's edge
+        bx = tile_x1 - BW;
+        e0 -= ed.a[0] * (x - bx);
+        e1 -= ed.a[1] * (x - bx);
+        e2 -= ed.a[2] * (x - bx);
+      }
+      const vi px = col + bx;
+      const vi out = rows_out | (px < x) | (px >= sp.rx1) | e0 | e1 | e2;  // sign bit: not covered
+      if (bits(out) == (1u << kLanes) - 1u) continue;
+      plain_block<BW, Shade, LessEqual>(s, ~(out >> 31), bx, y, rows, fy, depth_row, color_row);
+    }
+  }
+}
+
+// The rectangle through plain_blocks() of the block shape with the fewest blocks.
+template <class Tri>
+inline void plain_edges(Tri& t, int plain, const ActiveEdges& ed, const Span& sp, const KernelFragment& rs,
+                        const KernelTile& tile, const KernelTarget& target) {
+  with_block_width(sp.rx1 - sp.rx0, sp.ry1 - sp.ry0, [&](auto bw) {
+    constexpr int BW = decltype(bw)::value;
+    switch (plain) {
+      case 1 + 2 * kPlainFlat: return plain_blocks<BW, kPlainFlat, false>(t, rs, tile, target, ed, sp);
+      case 2 + 2 * kPlainFlat: return plain_blocks<BW, kPlainFlat, true>(t, rs, tile, target, ed, sp);
+      case 1 + 2 * kPlainGouraud: return plain_blocks<BW, kPlainGouraud, false>(t, rs, tile, target, ed, sp);
+      case 2 + 2 * kPlainGouraud: return plain_blocks<BW, kPlainGouraud, true>(t, rs, tile, target, ed, sp);
+      case 1 + 2 * kPlainDeferred: return plain_blocks<BW, kPlainDeferred, false>(t, rs, tile, target, ed, sp);
+      default: return plain_blocks<BW, kPlainDeferred, true>(t, rs, tile, target, ed, sp);
+    }
+  });
+}
+
 // The pixels of [x0, x1) x [y0, y1) inside the tile; false when none.
 inline bool span_in_tile(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1, const KernelTile& tile,
                          Span& sp) {
@@ -476,23 +639,28 @@ inline bool span_in_tile(std::int32_t x0, std::int32_t y0, std::int32_t x1, std:
 // pixel coordinates below 2^14: every sum stays below 2^31): its edges evaluated straight at the
 // block's pixels, without the edge analysis and block choice of larger triangles. The same
 // integers as the reduced edge equations stepped in raster_blocks(), so the same coverage.
-// False (nothing drawn) when the rectangle does not fit one block.
-template <class Tri>
-inline bool tiny_triangle(Tri& t, const std::int32_t* c, const std::int32_t* a, const std::int32_t* b, const Span& sp,
-                          const KernelFragment& rs, const KernelTile& tile, const KernelTarget& target) {
+// tiny_fits(): whether the rectangle fits that block; tiny_triangle() draws it, when it does.
+inline bool tiny_fits(const Span& sp, const KernelTile& tile) {
   if constexpr (kLanes < 4) {  // a scalar build: no block of 4 x 1
-    (void)t, (void)c, (void)a, (void)b, (void)sp, (void)rs, (void)tile, (void)target;
+    (void)sp, (void)tile;
     return false;
   } else {
-  constexpr int TW = 4, TH = kLanes / TW;
-  if (sp.rx1 - sp.rx0 > TW || sp.ry1 - sp.ry0 > TH || tile.width < TW) return false;
+    return sp.rx1 - sp.rx0 <= 4 && sp.ry1 - sp.ry0 <= kLanes / 4 && tile.width >= 4;
+  }
+}
+template <class Tri>
+inline void tiny_triangle(Tri& t, const std::int32_t* c, const std::int32_t* a, const std::int32_t* b, const Span& sp,
+                          const KernelFragment& rs, const KernelTile& tile, const KernelTarget& target) {
+  if constexpr (kLanes < 4) {
+    (void)t, (void)c, (void)a, (void)b, (void)sp, (void)rs, (void)tile, (void)target;
+  } else {
+  constexpr int TW = 4;
   const std::int32_t tile_x1 = tile.x + tile.width;
   const std::int32_t bx = sp.rx0 + TW > tile_x1 ? tile_x1 - TW : sp.rx0;
   const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
   vi mask = (px >= sp.rx0) & (px < sp.rx1) & (py < sp.ry1);
   for (int k = 0; k < 3; ++k) mask &= (c[k] + a[k] * px + b[k] * py) > 0;
   if (any(mask)) shade_block<TW, Tri, true>(t, rs, tile, target, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
-  return true;
   }
 }
 
@@ -510,10 +678,11 @@ inline void raster_edges(Tri& t, const ActiveEdges& ed, const Span& sp, const Ke
 // from the start (its edge values at any pixel of the framebuffer fit), without the int64
 // analysis of raster_triangle(). Not inlined: the callers' inlining budget is kept for the
 // one-block path of tiny triangles, the common case.
+// `plain`: plain_kind() of the draw in this tile.
 template <class Tri>
 __attribute__((noinline)) void raster_fitting(Tri& t, const std::int32_t* c, const std::int32_t* a, const std::int32_t* b,
                            const Span& sp, const KernelFragment& rs, const KernelTile& tile,
-                           const KernelTarget& target) {
+                           const KernelTarget& target, int plain) {
   ActiveEdges ed;
   ed.count = 3;
   for (int k = 0; k < 3; ++k) {
@@ -521,7 +690,8 @@ __attribute__((noinline)) void raster_fitting(Tri& t, const std::int32_t* c, con
     ed.b[k] = b[k];
     ed.e0[k] = c[k] + a[k] * sp.rx0 + b[k] * sp.ry0;
   }
-  raster_edges(t, ed, sp, rs, tile, target);
+  if (plain) plain_edges(t, plain, ed, sp, rs, tile, target);
+  else raster_edges(t, ed, sp, rs, tile, target);
 }
 
 }  // namespace
@@ -538,7 +708,8 @@ void raster_triangle(const KernelTriangle& t, const KernelFragment& rs, const Ke
             t.a[k] > -(1 << 14) && t.b[k] < (1 << 14) && t.b[k] > -(1 << 14);
   if (fits) {
     const std::int32_t c[3] = {std::int32_t(t.c[0]), std::int32_t(t.c[1]), std::int32_t(t.c[2])};
-    if (!tiny_triangle(from, c, t.a, t.b, sp, rs, tile, target)) raster_fitting(from, c, t.a, t.b, sp, rs, tile, target);
+    if (tiny_fits(sp, tile)) tiny_triangle(from, c, t.a, t.b, sp, rs, tile, target);
+    else raster_fitting(from, c, t.a, t.b, sp, rs, tile, target, plain_kind(rs, tile));
     return;
   }
 
@@ -575,10 +746,10 @@ struct LaneEdges {
 // (out of line: see raster_fitting).
 __attribute__((noinline)) void draw_lane(const KernelDraw& d, const Lanes& L, int j, std::int32_t id, FrameArena& arena,
                                          const KernelTriangle** out, Span sp, const KernelTile& tile,
-                                         const KernelTarget& target) {
+                                         const KernelTarget& target, int plain) {
   FromLanes from{d, L, j, id, arena, out};
   const LaneEdges e(L, j);
-  raster_fitting(from, e.c, e.a, e.b, sp, d.fragment, tile, target);
+  raster_fitting(from, e.c, e.a, e.b, sp, d.fragment, tile, target, plain);
 }
 
 }  // namespace
@@ -588,6 +759,7 @@ int draw_triangles(const KernelDraw& d, const std::uint32_t* indices, int count,
                    const KernelTriangle** out) {
   if (!d.setup.records) return 0;
   const KernelFragment& rs = d.fragment;
+  const int plain = plain_kind(rs, tile);
   for (int first = 0; first < count; first += kD) {
     const int m = count - first < kD ? count - first : kD;
     Lanes L;
@@ -598,10 +770,13 @@ int draw_triangles(const KernelDraw& d, const std::uint32_t* indices, int count,
       Span sp;
       if (!span_in_tile(L.bounds[0][j], L.bounds[1][j], L.bounds[2][j], L.bounds[3][j], tile, sp)) continue;
       if (L.fits[j]) {
-        FromLanes from{d, L, j, first_id + i, arena, out + i};
-        const LaneEdges e(L, j);
-        if (!tiny_triangle(from, e.c, e.a, e.b, sp, rs, tile, target))
-          draw_lane(d, L, j, first_id + i, arena, out + i, sp, tile, target);
+        if (tiny_fits(sp, tile)) {
+          FromLanes from{d, L, j, first_id + i, arena, out + i};
+          const LaneEdges e(L, j);
+          tiny_triangle(from, e.c, e.a, e.b, sp, rs, tile, target);
+        } else {
+          draw_lane(d, L, j, first_id + i, arena, out + i, sp, tile, target, plain);
+        }
         continue;
       }
       out[i] = materialize(d, L, j, arena);

@@ -753,6 +753,74 @@ TEST(Differential, DeferredWinnersUnderAPartiallyMaskedDraw) {
   }
 }
 
+// The same triangles drawn twice, the second time under LEQUAL with other colours: every pixel
+// of the first draw ties and is drawn over (under LESS none would be). Triangles of one pixel
+// to a few blocks (the kernels' one-block and block-stepping paths), flat, Gouraud and Phong
+// (deferred) in both draws.
+TEST(Differential, EqualDepthsUnderLessEqual) {
+  Rng rng(77);
+  const Size size{130, 70};
+  std::vector<glm::vec4> positions;
+  std::vector<glm::vec4> first_colors, second_colors;
+  std::vector<glm::vec3> normals;
+  for (int t = 0; t < 400; ++t) {
+    const double extent = std::pow(2.0, rng.uniform(-1, 4));
+    const glm::dvec2 c(rng.uniform(0, 1) * size.width, rng.uniform(0, 1) * size.height);
+    const double z = rng.uniform(0.1, 0.9);
+    for (int v = 0; v < 3; ++v) {
+      positions.push_back(window_point(c.x + rng.uniform(-extent, extent), c.y + rng.uniform(-extent, extent),
+                                       z + rng.uniform(-0.05, 0.05)));
+      first_colors.push_back({float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), 1.0f});
+      second_colors.push_back({float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), float(rng.uniform(0, 1)), 1.0f});
+      normals.push_back(glm::normalize(glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), 1.0f)));
+    }
+  }
+  const std::vector<Light> lights = {Light::point({60, 30, 80}, glm::vec3(0.9f))};
+  const Shading shadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+  for (const Shading first : shadings) {
+    for (const Shading second : shadings) {
+      auto draw = [&](Renderer& r, Framebuffer& fb, Shading shading, CompareFunc func,
+                      const std::vector<glm::vec4>& colors) {
+        DrawCall call = window_call(positions, fb.width(), fb.height());
+        call.depth_test = true;
+        call.depth_func = func;
+        call.shading = shading;
+        call.colors = colors;
+        if (shading == Shading::Phong) {
+          call.lighting = true;
+          call.normals = normals;
+          call.lights = lights;
+        }
+        ASSERT_TRUE(r.draw(fb, call));
+      };
+      std::vector<Framebuffer> images;
+      compare_configs(size, [&](Renderer& r, Framebuffer& fb) {
+        r.clear(fb, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f), 1.0f);
+        draw(r, fb, first, CompareFunc::Less, first_colors);
+        draw(r, fb, second, CompareFunc::LessEqual, second_colors);
+        r.finish();
+      }, "equal depths " + std::to_string(int(first)) + " then " + std::to_string(int(second)), 1);
+      // And the second draw did win its ties: the frame is the second draw's alone.
+      auto both = Renderer::create({1, Backend::Tiled, Isa::Auto});
+      auto alone = Renderer::create({1, Backend::Tiled, Isa::Auto});
+      ASSERT_TRUE(both && alone);
+      auto fb_both = Framebuffer::create(size.width, size.height);
+      auto fb_alone = Framebuffer::create(size.width, size.height);
+      ASSERT_TRUE(fb_both && fb_alone);
+      both->clear(*fb_both, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f), 1.0f);
+      draw(*both, *fb_both, first, CompareFunc::Less, first_colors);
+      draw(*both, *fb_both, second, CompareFunc::LessEqual, second_colors);
+      both->finish();
+      alone->clear(*fb_alone, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f), 1.0f);
+      draw(*alone, *fb_alone, second, CompareFunc::Less, second_colors);
+      alone->finish();
+      const FramebufferDiff d = compare(*fb_alone, *fb_both);
+      EXPECT_EQ(d.color_pixels, 0) << int(first) << " then " << int(second) << ": " << d.first;
+      EXPECT_EQ(d.depth_pixels, 0) << int(first) << " then " << int(second) << ": " << d.first;
+    }
+  }
+}
+
 TEST(Differential, RandomTexturedScenes) {
   Rng rng(1717);
   for (const Size size : kSizes) {
