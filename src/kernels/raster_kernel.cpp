@@ -463,22 +463,28 @@ void raster_blocks(Tri& t, const KernelFragment& rs, const KernelTile& tile, con
 
 // The plain draws, the most common state by far (every benchmark scene): no fragment operation
 // but the depth test (LESS or LEQUAL) with depth writes; a flat or Gouraud colour written to all
-// four channels, or deferred shading's winner; a tile at least a block wide, so that every block
-// lies inside the framebuffer. raster_blocks() and shade_block() read the state from memory at
-// every block (their stores to the depth and colour buffers may alias it, so the compiler reloads
-// it) and branch on it; plain_blocks() holds it in locals and knows it at compile time. The same
-// arithmetic in the same order as shade_block(), so the same bytes (the tests compare them).
-enum PlainShade : int { kPlainFlat = 0, kPlainGouraud = 1, kPlainDeferred = 2 };
+// four channels, or deferred shading's winner, or (kPlainExtras) a flat or Gouraud colour, maybe
+// textured, that is fogged or blended (with shade_block()'s helpers); a tile at least a block
+// wide, so that every block lies inside the framebuffer. raster_blocks() and shade_block() read
+// the state from memory at every block (their stores to the depth and colour buffers may alias
+// it, so the compiler reloads it) and branch on it; plain_blocks() holds it in locals and knows
+// it at compile time. The same arithmetic in the same order as shade_block(), so the same bytes
+// (the tests compare them).
+enum PlainShade : int { kPlainFlat = 0, kPlainGouraud = 1, kPlainDeferred = 2, kPlainExtras = 3 };
 
 // 0 when the draw is not plain in this tile, else 1 + 2 * PlainShade + (LEQUAL ? 1 : 0).
 inline int plain_kind(const KernelFragment& f, const KernelTile& tile) {
-  if (f.ops || f.short_extras || !f.depth_test || !f.depth_write || tile.width < kLanes) return 0;
+  if (f.ops || !f.depth_test || !f.depth_write || tile.width < kLanes) return 0;
   if (f.depth_func != kCompareLess && f.depth_func != kCompareLessEqual) return 0;
   int shade;
-  if (f.mode == kRasterFlat) shade = kPlainFlat;
-  else if (f.mode == kRasterGouraud) shade = kPlainGouraud;
-  else if (f.mode == kRasterDeferred) shade = kPlainDeferred;
-  else return 0;
+  if (f.mode == kRasterDeferred) shade = kPlainDeferred;
+  else if (f.mode != kRasterFlat && f.mode != kRasterGouraud) return 0;
+  else if (f.short_extras) {
+    // (A textured draw without fog or blending is deferred where it can be plain.)
+    if (f.fog == kFogOff && !f.blend) return 0;
+    shade = kPlainExtras;
+  }
+  else shade = f.mode == kRasterFlat ? kPlainFlat : kPlainGouraud;
   if (shade != kPlainDeferred && f.color_mask != 0xffffffffu) return 0;
   return 1 + 2 * shade + (f.depth_func == kCompareLessEqual ? 1 : 0);
 }
@@ -487,6 +493,7 @@ inline int plain_kind(const KernelFragment& f, const KernelTile& tile) {
 // triangle's planes and colour.
 template <int Shade, class Tri> struct PlainState {
   Tri& t;
+  const KernelFragment& f;
   float depth_min, depth_max;
   bool clear_winners;
   float* depth;
@@ -504,7 +511,7 @@ template <int Shade, class Tri> struct PlainState {
   std::int32_t flat = 0;
   bool colored = false;
   PlainState(Tri& t_, const KernelFragment& rs, const KernelTile& tile, const KernelTarget& target)
-      : t(t_), depth_min(rs.depth_min), depth_max(rs.depth_max),
+      : t(t_), f(rs), depth_min(rs.depth_min), depth_max(rs.depth_max),
         clear_winners(Shade != kPlainDeferred && tile.winners_live), depth(target.depth), depth_stride(target.width),
         color(reinterpret_cast<std::int32_t*>(target.color)), color_stride(target.color_stride / 4),
         winners(tile.winners), tile_x(tile.x), tile_y(tile.y), x0(t_.x0()), y0(t_.y0()) {}
@@ -532,7 +539,14 @@ inline void plain_block(PlainState<Shade, Tri>& s, vi mask, std::int32_t bx, std
     return;
   }
   vi rgba;
-  if constexpr (Shade == kPlainFlat) {
+  if constexpr (Shade == kPlainExtras) {  // shade_block()'s short path with fog or blending
+    const vi px = block_col<BW>() + bx, py = block_row<BW>() + y;
+    const KernelFragment& f = s.f;
+    vf c[4];
+    lane_colors(s.t, f, fx, fy, px, py, c);
+    rgba = f.blend ? fragment_ops::blend(f, c, load_rows_i<BW>(color_row + bx, s.color_stride, rows))
+                   : pack_rgba8(c[0], c[1], c[2], c[3]);
+  } else if constexpr (Shade == kPlainFlat) {
     if (!s.colored) {
       s.flat = s.t.flat_rgba();
       s.colored = true;
@@ -619,7 +633,9 @@ inline void plain_edges(Tri& t, int plain, const ActiveEdges& ed, const Span& sp
       case 1 + 2 * kPlainGouraud: return plain_blocks<BW, kPlainGouraud, false>(t, rs, tile, target, ed, sp);
       case 2 + 2 * kPlainGouraud: return plain_blocks<BW, kPlainGouraud, true>(t, rs, tile, target, ed, sp);
       case 1 + 2 * kPlainDeferred: return plain_blocks<BW, kPlainDeferred, false>(t, rs, tile, target, ed, sp);
-      default: return plain_blocks<BW, kPlainDeferred, true>(t, rs, tile, target, ed, sp);
+      case 2 + 2 * kPlainDeferred: return plain_blocks<BW, kPlainDeferred, true>(t, rs, tile, target, ed, sp);
+      case 1 + 2 * kPlainExtras: return plain_blocks<BW, kPlainExtras, false>(t, rs, tile, target, ed, sp);
+      default: return plain_blocks<BW, kPlainExtras, true>(t, rs, tile, target, ed, sp);
     }
   });
 }
