@@ -650,18 +650,20 @@ inline bool span_in_tile(std::int32_t x0, std::int32_t y0, std::int32_t x1, std:
   return sp.rx0 < sp.rx1 && sp.ry0 < sp.ry1;
 }
 
-// A small triangle (the common case in a dense mesh) whose rectangle fits one block of
-// 4 x (kLanes / 4) pixels and whose edge coefficients fit int32 (|c| < 2^30, |a|, |b| < 2^14,
-// pixel coordinates below 2^14: every sum stays below 2^31): its edges evaluated straight at the
-// block's pixels, without the edge analysis and block choice of larger triangles. The same
-// integers as the reduced edge equations stepped in raster_blocks(), so the same coverage.
-// tiny_fits(): whether the rectangle fits that block; tiny_triangle() draws it, when it does.
+// A small triangle (the common case in a dense mesh) whose rectangle fits a column of up to four
+// blocks of 4 x (kLanes / 4) pixels and whose edge coefficients fit int32 (|c| < 2^30, |a|,
+// |b| < 2^14, pixel coordinates below 2^14: every sum stays below 2^31): its edges evaluated
+// straight at each block's pixels, without the edge analysis and block choice of larger
+// triangles. The same integers as the reduced edge equations stepped in raster_blocks(), so the
+// same coverage (and each pixel's depth and colour do not depend on the block it is in).
+// tiny_fits(): whether the rectangle fits such a column; tiny_triangle() draws it, when it does.
+// (Two columns were measured: GCC then inlined less, and the sphere ran 4 % more instructions.)
 inline bool tiny_fits(const Span& sp, const KernelTile& tile) {
   if constexpr (kLanes < 4) {  // a scalar build: no block of 4 x 1
     (void)sp, (void)tile;
     return false;
   } else {
-    return sp.rx1 - sp.rx0 <= 4 && sp.ry1 - sp.ry0 <= kLanes / 4 && tile.width >= 4;
+    return sp.rx1 - sp.rx0 <= 4 && sp.ry1 - sp.ry0 <= 4 * (kLanes / 4) && tile.width >= 4;
   }
 }
 template <class Tri>
@@ -673,10 +675,15 @@ inline void tiny_triangle(Tri& t, const std::int32_t* c, const std::int32_t* a, 
   constexpr int TW = 4;
   const std::int32_t tile_x1 = tile.x + tile.width;
   const std::int32_t bx = sp.rx0 + TW > tile_x1 ? tile_x1 - TW : sp.rx0;
-  const vi px = block_col<TW>() + bx, py = block_row<TW>() + sp.ry0;
-  vi mask = (px >= sp.rx0) & (px < sp.rx1) & (py < sp.ry1);
-  for (int k = 0; k < 3; ++k) mask &= (c[k] + a[k] * px + b[k] * py) > 0;
-  if (any(mask)) shade_block<TW, Tri, true>(t, rs, tile, target, mask, bx, sp.ry0, sp.ry1 - sp.ry0);
+  const vi px = block_col<TW>() + bx;
+  const vi columns = (px >= sp.rx0) & (px < sp.rx1);
+  for (std::int32_t y = sp.ry0; y < sp.ry1; y += kLanes / TW) {
+    const vi py = block_row<TW>() + y;
+    vi mask = columns & (py < sp.ry1);
+    for (int k = 0; k < 3; ++k) mask &= (c[k] + a[k] * px + b[k] * py) > 0;
+    if (any(mask))
+      shade_block<TW, Tri, true>(t, rs, tile, target, mask, bx, y, sp.ry1 - y < kLanes / TW ? sp.ry1 - y : kLanes / TW);
+  }
   }
 }
 
