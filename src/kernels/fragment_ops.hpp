@@ -54,7 +54,7 @@ template <int BW> inline vi block_row() {
 // depth at `dp` (rows `stride` floats apart); returns the lanes that pass, their depth written
 // where writes are on. With the test off, every lane passes and nothing is written.
 template <int BW>
-inline vi depth_test(const KernelFragment& f, float* dp, std::ptrdiff_t stride, int rows, bool full, vi mask, vf z) {
+__attribute__((always_inline)) inline vi depth_test(const KernelFragment& f, float* dp, std::ptrdiff_t stride, int rows, bool full, vi mask, vf z) {
   if (!f.depth_test) return mask;
   const vf zc = select(z > f.depth_min, select(z < f.depth_max, z, splat(f.depth_max)), splat(f.depth_min));
   const vi col = block_col<BW>(), row = block_row<BW>();

@@ -405,7 +405,7 @@ inline void transpose_rows4(const float* const* rows, vfh out[4]) {
 // RGBA8 quantisation, lane by lane exactly core/color.hpp's unorm8(): clamp to [0, 1] (NaN to
 // 0), then truncate c * 255 + 0.5.
 inline vi unorm8(vf c) { return to_int_trunc(clamp01(c) * 255.0f + 0.5f); }
-inline vi pack_rgba8(vf r, vf g, vf b, vf a) { return unorm8(r) | (unorm8(g) << 8) | (unorm8(b) << 16) | (unorm8(a) << 24); }
+__attribute__((always_inline)) inline vi pack_rgba8(vf r, vf g, vf b, vf a) { return unorm8(r) | (unorm8(g) << 8) | (unorm8(b) << 16) | (unorm8(a) << 24); }
 
 // Blocks of a rectangle: the widths this ISA draws blocks in (BW columns by kLanes / BW rows),
 // and the one that covers a w x h rectangle in fewest blocks (ties: the wider). `draw` is called
