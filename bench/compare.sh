@@ -28,7 +28,7 @@ usage: bench/compare.sh [options]
   --build-dir DIR    where to build (default build/compare)
   --out DIR          where frames, diffs, the log and table.md go (default <build-dir>/results)
   --no-build         use the programs already in the build directory
-  --check-targets    exit 1 when a target of issue 4 is not met (default: report only)
+  --check-targets    exit 1 when a target is not met (issue 15's, with those of 4, 11, 12; default: report)
   --baseline DIR     also run another build's shade programs (DIR/bin/shade_gl_bench_shade and
                      shade_cpp_bench, e.g. a build of an older commit) alternately with these,
                      and report this build's time against it (before/after comparisons)
@@ -271,7 +271,7 @@ table="$out/table.md"
 echo
 cat "$table"
 
-# ---- the targets of issue 4 (judged at 1024x1024 on the GL numbers) ----------------------------
+# ---- the targets (issues 4, 11, 12 and 15; judged at 1024x1024 on the GL numbers) -------------
 targets_met=1
 target() {  # target DESCRIPTION VALUE OP LIMIT
   local verdict
@@ -282,23 +282,28 @@ target() {  # target DESCRIPTION VALUE OP LIMIT
 }
 echo
 if [ "$size" = 1024x1024 ] && [ "$hd_size" = 1920x1080 ] && [ $quick -eq 0 ]; then
-  echo "Targets of issue 4 (shade through GL, this run):"
-  for pair in "bunny8-phong 100" "bunny8-gouraud 150" "bunny8-flat 150" "sphere8-gouraud 30" "sphere8-phong 20"; do
-    read -r scene limit <<<"$pair"
-    if [ -n "${gl_ms[$scene]:-}" ]; then target "$scene fps" "$(fps "${gl_ms[$scene]}")" ">=" "$limit"; fi
+  echo "Targets (shade through GL, this run; issue 15's speed-ups include the >= 3x of issues 4, 11 and 12):"
+  for scene in "${scene_list[@]}"; do
+    limit=5
+    case $scene in *phong*) limit=8 ;; esac
+    target "$scene speed-up over llvmpipe (issue 15)" "$(ratio "${mesa_ms[$scene]}" "${gl_ms[$scene]}")" ">=" "$limit"
   done
-  for scene in "${scene_list[@]}"; do target "$scene speed-up over llvmpipe" "$(ratio "${mesa_ms[$scene]}" "${gl_ms[$scene]}")" ">=" 3; done
-  target "2 threads over 1 thread, bunny8-phong (GL)" "$scaling_gl" ">=" 1.8
-  # Issue 11's frame rates are stated for a Zen 5 with AVX-512 (its 3x over llvmpipe, above, on every CPU).
+  target "2 threads over 1 thread, bunny8-phong, GL (issue 15)" "$scaling_gl" ">=" 1.9
+  target "2 threads over 1 thread, bunny8-phong, C++ API (issue 15)" "$scaling_cpp" ">=" 1.9
+  # The frame rates are stated for a Zen 5 with AVX-512 (issues 4, 11 and 15; issue 15's are the
+  # higher where both name a scene), judged with the AVX-512 kernels only.
   if grep -qw avx512f /proc/cpuinfo && [ "${SHADE_ISA:-avx512}" = avx512 ]; then
-    for pair in "bunny8-gouraud-tex 100" "bunny8-phong-tex 70"; do
+    for pair in "bunny8-phong 200" "bunny8-gouraud 300" "bunny8-flat 300" "sphere8-gouraud 60" "sphere8-phong 40" \
+                "bunny8-gouraud-tex 100" "bunny8-phong-tex 70"; do
       read -r scene limit <<<"$pair"
       if [ -n "${gl_ms[$scene]:-}" ]; then target "$scene fps (AVX-512)" "$(fps "${gl_ms[$scene]}")" ">=" "$limit"; fi
     done
+  else
+    echo "- the frame rates of issues 4, 11 and 15: not judged (stated for a Zen 5 with the AVX-512 kernels)"
   fi
   if [ $images_pass -eq 1 ]; then echo "- images match llvmpipe's: met"; else echo "- images match llvmpipe's: NOT met"; targets_met=0; fi
 else
-  echo "Targets of issue 4: not judged (they are stated for 1024x1024 and 1920x1080, full runs)."
+  echo "Targets: not judged (they are stated for 1024x1024 and 1920x1080, full runs)."
 fi
 echo "Frames, diff images, the raw result lines: $out"
 
