@@ -12,7 +12,7 @@
 
 namespace fragment_ops {
 
-inline vi compare(std::int32_t func, vf value, vf stored) {
+__attribute__((always_inline)) inline vi compare(std::int32_t func, vf value, vf stored) {
   switch (func) {
     case kCompareNever: return splat_i(0);
     case kCompareLess: return value < stored;
@@ -240,8 +240,8 @@ template <int BW> inline vi load_pixels(const std::int32_t* dst, std::ptrdiff_t 
 // 11. The colour write: packed RGBA8 `rgba` into the lanes in `mask` of the block whose first
 // pixel is at `dst` (rows `stride` pixels apart), the bytes `color_mask` names.
 template <int BW>
-inline void write_color(std::int32_t* dst, std::ptrdiff_t stride, int rows, bool full, vi mask, vi rgba,
-                        std::uint32_t color_mask) {
+__attribute__((always_inline)) inline void write_color(std::int32_t* dst, std::ptrdiff_t stride, int rows, bool full,
+                                                       vi mask, vi rgba, std::uint32_t color_mask) {
   if (full) {
     const vi old = load_rows_i<BW>(dst, stride, rows);
     const vi merged = (rgba & splat_i(std::int32_t(color_mask))) | (old & splat_i(std::int32_t(~color_mask)));

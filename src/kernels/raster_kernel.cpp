@@ -116,7 +116,7 @@ struct FromLanes {
     return secondary;
   }
   // Attributes [first, first + n) (n <= 4) as materialize() computes them.
-  const float* attributes(int first, int n) {
+  __attribute__((always_inline)) const float* attributes(int first, int n) {
     const std::int32_t* offsets = d.setup.attribute_offset[L.front[j] ? 0 : 1];
     const float* v1 = lane_v1(L, j);
     const float* v2 = lane_v2(L, j);
@@ -133,7 +133,7 @@ struct FromLanes {
   // others (the short Gouraud path reads them at every block).
   float color_at[12];
   bool colors_known = false;
-  const float* colors() {
+  __attribute__((always_inline)) const float* colors() {
     if (!colors_known) {
       std::memcpy(color_at, attributes(0, 4), sizeof color_at);
       colors_known = true;
