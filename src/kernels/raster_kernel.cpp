@@ -614,9 +614,10 @@ void plain_blocks(Tri& t, const KernelFragment& rs, const KernelTile& tile, cons
         e2 -= ed.a[2] * (x - bx);
       }
       const vi px = col + bx;
-      const vi out = rows_out | (px < x) | (px >= sp.rx1) | e0 | e1 | e2;  // sign bit: not covered
+      // All ones where not covered (the sign bit of any term; bits() is only defined on masks).
+      const vi out = (rows_out | (px < x) | (px >= sp.rx1) | e0 | e1 | e2) >> 31;
       if (bits(out) == (1u << kLanes) - 1u) continue;
-      plain_block<BW, Shade, LessEqual>(s, ~(out >> 31), bx, y, rows, fy, depth_row, color_row);
+      plain_block<BW, Shade, LessEqual>(s, ~out, bx, y, rows, fy, depth_row, color_row);
     }
   }
 }
