@@ -371,7 +371,7 @@ __attribute__((noinline)) void shade_block_ops(Tri& t, const KernelFragment& f, 
 // shade_block_ops(). The colour is computed after the depth test, since
 // no operation before it reads the colour. Only in a tile narrower than a block (the last tile
 // column of a narrow framebuffer) can lanes fall outside the framebuffer; those blocks go lane
-// by lane. `OneBlock`: the one-block path's own copy (one call site, so that the compiler
+// by lane. `OneBlock`: the small-triangle path's own copy (one call site, so that the compiler
 // inlines it there; shared with the stepping loop, it stays out of line).
 // `Ops`: false when the caller knows the draw has no more operations (f.ops == 0), so that a
 // loop over blocks carries no test of it.
@@ -479,12 +479,9 @@ inline int plain_kind(const KernelFragment& f, const KernelTile& tile) {
   int shade;
   if (f.mode == kRasterDeferred) shade = kPlainDeferred;
   else if (f.mode != kRasterFlat && f.mode != kRasterGouraud) return 0;
-  else if (f.short_extras) {
-    // (A textured draw without fog or blending is deferred where it can be plain.)
-    if (f.fog == kFogOff && !f.blend) return 0;
-    shade = kPlainExtras;
-  }
-  else shade = f.mode == kRasterFlat ? kPlainFlat : kPlainGouraud;
+  else if (!f.short_extras) shade = f.mode == kRasterFlat ? kPlainFlat : kPlainGouraud;
+  else if (f.fog != kFogOff || f.blend) shade = kPlainExtras;
+  else return 0;  // textured only: such a draw is deferred where it could be plain
   if (shade != kPlainDeferred && f.color_mask != 0xffffffffu) return 0;
   return 1 + 2 * shade + (f.depth_func == kCompareLessEqual ? 1 : 0);
 }
@@ -701,7 +698,7 @@ inline void raster_edges(Tri& t, const ActiveEdges& ed, const Span& sp, const Ke
 // A triangle whose edge coefficients fit int32 (see tiny_triangle): all three edges, in int32
 // from the start (its edge values at any pixel of the framebuffer fit), without the int64
 // analysis of raster_triangle(). Not inlined: the callers' inlining budget is kept for the
-// one-block path of tiny triangles, the common case.
+// small-triangle path (tiny_triangle), the common case.
 // `plain`: plain_kind() of the draw in this tile.
 template <class Tri>
 __attribute__((noinline)) void raster_fitting(Tri& t, const std::int32_t* c, const std::int32_t* a, const std::int32_t* b,
@@ -766,8 +763,8 @@ struct LaneEdges {
         a{L.a[0][j], L.a[1][j], L.a[2][j]}, b{L.b[0][j], L.b[1][j], L.b[2][j]} {}
 };
 
-// Lane j of a setup in lanes whose edges fit int32 but whose rectangle is larger than one block
-// (out of line: see raster_fitting).
+// Lane j of a setup in lanes whose edges fit int32 but whose rectangle is larger than
+// tiny_fits() takes (out of line: see raster_fitting).
 __attribute__((noinline)) void draw_lane(const KernelDraw& d, const Lanes& L, int j, std::int32_t id, FrameArena& arena,
                                          const KernelTriangle** out, Span sp, const KernelTile& tile,
                                          const KernelTarget& target, int plain) {

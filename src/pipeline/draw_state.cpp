@@ -317,8 +317,8 @@ DrawState* make_draw_state(FrameArena& arena, const DrawCall& c, int width, int 
   if (textured) {
     st.kernel.texture = kernel_texture(f.texture);
     st.kernel.fragment.texture = &st.kernel.texture;
+    st.kernel.fragment.short_extras = 1;
   }
-  if (textured) st.kernel.fragment.short_extras = 1;
   // The kernels texture flat and Gouraud fragments with any operation on (the triangle kernel)
   // and deferred ones (the resolve), but do not light and texture per fragment: textured draws
   // Phong lit per fragment (blending, the alpha test, a logic op or a partial colour mask with
