@@ -169,8 +169,11 @@ struct KernelTriangle : KernelBounds {
   // Attributes interpolated per pixel: for each, the value at vertex 0 and the differences to
   // vertices 1 and 2 (3 floats each). Gouraud: rgba; Phong: eye, normal, colour or material.
   std::int32_t attribute_count;
-  const float* attributes;
+  const float* attributes;  // followed by kKernelAttributeSlack zeros
 };
+// The zeros after a triangle's attributes: kernels read any attribute's 3 floats as a group of
+// 4 (transpose_columns4 in simd.hpp).
+constexpr int kKernelAttributeSlack = 3;
 
 // What the triangle kernel does with a covered pixel that passes the depth test.
 enum KernelRasterMode : std::int32_t {

@@ -25,6 +25,16 @@ void light_points(const KernelLighting&, const KernelSurface&, int, const Kernel
 namespace {
 
 constexpr int kBatch = KernelResolveScratch::kBatch;
+
+// flush_unlit() reads a triangle's planes and flat colours as one record of 16 floats from inv_w
+// on.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winvalid-offsetof"
+static_assert(sizeof(KernelPlane) == 12 && offsetof(KernelTriangle, bw1) == offsetof(KernelTriangle, inv_w) + 12 &&
+              offsetof(KernelTriangle, bw2) == offsetof(KernelTriangle, inv_w) + 24 &&
+              offsetof(KernelTriangle, flat_color) == offsetof(KernelTriangle, inv_w) + 36 &&
+              offsetof(KernelTriangle, flat_secondary) == offsetof(KernelTriangle, inv_w) + 52);
+#pragma GCC diagnostic pop
 constexpr int kMaterial = kKernelMaterialFloats;
 
 // The perspective-correct weights of vertices 1 and 2 of t at pixel offsets (fx, fy)
@@ -211,75 +221,73 @@ private:
   }
 
   // The textured flat or Gouraud batch: each vector's lanes take their triangles' planes and
-  // attributes, then the colours (flat, or interpolated as fragment/inputs.cpp's
-  // gouraud_inputs()), the texture coordinates and the quad's level of detail in the arithmetic
-  // of weights(), attribute() and quad_lambda(); textured and written under the colour mask.
+  // attributes (transposed from the triangles' records, four floats at a time), then the colours
+  // (flat, or interpolated as fragment/inputs.cpp's gouraud_inputs()), the texture coordinates
+  // and the quad's level of detail in the arithmetic of weights(), attribute() and
+  // quad_lambda(); textured and written under the colour mask.
   void flush_unlit() {
     const KernelDraw& d = *draw_;
     const KernelTexture& tx = *texture_;
     const bool flat = d.phong.shader == kShaderFlat;
     const int sec = tx.secondary, tc = tx.texcoord;
     const int fog = fog_;
-    // rgba, secondary, s, t, q, the fog varying
-    const int attrs[11] = {0, 1, 2, 3, sec, sec + 1, sec + 2, tc, tc + 1, tc + 3, fog};
-    const int n_attrs = fog >= 0 ? 11 : 10;
     const std::uint32_t mask = d.fragment.color_mask;
-    alignas(64) float plane[9][kLanes];
-    alignas(64) float at[11][3][kLanes];
-    alignas(64) std::int32_t ox[kLanes], oy[kLanes];
     for (int k = 0; k < n_; k += kLanes) {
       const int count = n_ - k < kLanes ? n_ - k : kLanes;
-      for (int i = 0; i < kLanes; ++i) {
-        const KernelTriangle& t = *s_.triangle[k + (i < count ? i : 0)];  // padding: the first pixel again
-        const KernelPlane* planes[3] = {&t.inv_w, &t.bw1, &t.bw2};
-        for (int q = 0; q < 3; ++q) {
-          plane[3 * q][i] = planes[q]->c;
-          plane[3 * q + 1][i] = planes[q]->dx;
-          plane[3 * q + 2][i] = planes[q]->dy;
-        }
-        ox[i] = t.x0;
-        oy[i] = t.y0;
-        for (int a = 0; a < n_attrs; ++a) {
-          if ((a < 4 && flat) || (a >= 4 && a < 7 && (flat || sec < 0))) {
-            at[a][0][i] = a < 4 ? (flat ? t.flat_color[a] : 0.0f) : (flat ? t.flat_secondary[a - 4] : 0.0f);
-            continue;
-          }
-          const float* v = t.attributes + 3 * attrs[a];
-          for (int c = 0; c < 3; ++c) at[a][c][i] = v[c];
-        }
-      }
-      const vi x0 = load_i(ox), y0 = load_i(oy);
-      vi px, py;
-      for (int i = 0; i < kLanes; ++i) {
-        px[i] = s_.pixel_x[k + (i < count ? i : 0)];
-        py[i] = s_.pixel_y[k + (i < count ? i : 0)];
-      }
-      const auto weights_at = [&](vf fx, vf fy, vf& b1, vf& b2) {
-        const vf r = 1.0f / (load(plane[0]) + load(plane[1]) * fx + load(plane[2]) * fy);
-        b1 = (load(plane[3]) + load(plane[4]) * fx + load(plane[5]) * fy) * r;
-        b2 = (load(plane[6]) + load(plane[7]) * fx + load(plane[8]) * fy) * r;
+      const KernelTriangle* tri[kLanes];
+      for (int i = 0; i < kLanes; ++i) tri[i] = s_.triangle[k + (i < count ? i : 0)];  // padding: the first pixel again
+      const float* rows[kLanes];
+      // Groups of 4 floats from `offset` floats into each lane's record at `base`.
+      const auto columns = [&](auto base, int offset, vf* out) {
+        for (int i = 0; i < kLanes; ++i) rows[i] = base(*tri[i]) + offset;
+        transpose_columns4(rows, out);
       };
-      const auto attribute_at = [&](int a, vf b1, vf b2) { return load(at[a][0]) + b1 * load(at[a][1]) + b2 * load(at[a][2]); };
+      const auto record = [](const KernelTriangle& t) { return &t.inv_w.c; };
+      const auto attributes = [](const KernelTriangle& t) { return t.attributes; };
+      // The planes inv_w, bw1, bw2, then (flat) the flat colour and secondary colour.
+      vf pl[16];
+      for (int g = 0; g < (flat ? 4 : 3); ++g) columns(record, 4 * g, pl + 4 * g);
+      vf origin[4];
+      columns([](const KernelTriangle& t) { return reinterpret_cast<const float*>(&t.x0); }, 0, origin);
+      const vi x0 = reinterpret_cast<vi>(origin[0]), y0 = reinterpret_cast<vi>(origin[1]);
+      // Each attribute's value at vertex 0 and differences: 3 floats.
+      vf rgba[12], second[12], st[12], fg[4];
+      if (!flat)
+        for (int g = 0; g < 3; ++g) columns(attributes, 4 * g, rgba + 4 * g);
+      if (!flat && sec >= 0)
+        for (int g = 0; g < 3; ++g) columns(attributes, 3 * sec + 4 * g, second + 4 * g);
+      for (int g = 0; g < 3; ++g) columns(attributes, 3 * tc + 4 * g, st + 4 * g);  // s, t, r, q
+      if (fog >= 0) columns(attributes, 3 * fog, fg);
+      const vi first = lane_index_i() < count;
+      const vi px = select_i(first, load_i(&s_.pixel_x[k]), splat_i(s_.pixel_x[k]));
+      const vi py = select_i(first, load_i(&s_.pixel_y[k]), splat_i(s_.pixel_y[k]));
+      const auto weights_at = [&](vf fx, vf fy, vf& b1, vf& b2) {
+        const vf r = 1.0f / (pl[0] + pl[1] * fx + pl[2] * fy);
+        b1 = (pl[3] + pl[4] * fx + pl[5] * fy) * r;
+        b2 = (pl[6] + pl[7] * fx + pl[8] * fy) * r;
+      };
+      const auto interpolate = [](const vf* a, vf b1, vf b2) { return a[0] + b1 * a[1] + b2 * a[2]; };
       vf b1, b2;
       weights_at(to_float(px - x0), to_float(py - y0), b1, b2);
       vf c[4], secondary[3];
-      for (int q = 0; q < 4; ++q) c[q] = flat ? load(at[q][0]) : attribute_at(q, b1, b2);
-      for (int q = 0; q < 3; ++q) secondary[q] = flat || sec < 0 ? load(at[4 + q][0]) : attribute_at(4 + q, b1, b2);
-      const vf inv_q = 1.0f / attribute_at(9, b1, b2);
-      const vf ps = attribute_at(7, b1, b2) * inv_q, pt = attribute_at(8, b1, b2) * inv_q;
+      for (int q = 0; q < 4; ++q) c[q] = flat ? pl[9 + q] : interpolate(rgba + 3 * q, b1, b2);
+      for (int q = 0; q < 3; ++q)
+        secondary[q] = flat ? pl[13 + q] : sec < 0 ? splat(0.0f) : interpolate(second + 3 * q, b1, b2);
+      const vf inv_q = 1.0f / interpolate(st + 9, b1, b2);
+      const vf ps = interpolate(st, b1, b2) * inv_q, pt = interpolate(st + 3, b1, b2) * inv_q;
       // The quad's first pixel and its right and upper neighbours.
       const vf qfx = to_float((px & ~1) - x0), qfy = to_float((py & ~1) - y0);
       vf qs[3], qt[3];
       for (int q = 0; q < 3; ++q) {
         vf w1, w2;
         weights_at(q == 1 ? qfx + 1.0f : qfx, q == 2 ? qfy + 1.0f : qfy, w1, w2);
-        const vf qinv = 1.0f / attribute_at(9, w1, w2);
-        qs[q] = attribute_at(7, w1, w2) * qinv;
-        qt[q] = attribute_at(8, w1, w2) * qinv;
+        const vf qinv = 1.0f / interpolate(st + 9, w1, w2);
+        qs[q] = interpolate(st, w1, w2) * qinv;
+        qt[q] = interpolate(st + 3, w1, w2) * qinv;
       }
       const vf lam = texture_ops::lambda(tx, qs[0], qt[0], qs[1], qt[1], qs[2], qt[2]);
       texture_ops::textured_projected(tx, c, secondary, ps, pt, lam);
-      if (fog >= 0) fragment_ops::apply_fog(d.fragment, attribute_at(10, b1, b2), c);  // after the colour sum
+      if (fog >= 0) fragment_ops::apply_fog(d.fragment, interpolate(fg, b1, b2), c);  // after the colour sum
       const vi packed = pack_rgba8(c[0], c[1], c[2], c[3]);
       write_pixels(packed, &s_.pixel_x[k], &s_.pixel_y[k], count, mask);  // (px, py's first `count` lanes)
     }

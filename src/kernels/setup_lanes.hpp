@@ -182,7 +182,8 @@ inline const KernelTriangle* materialize(const KernelDraw& d, const Lanes& L, in
   const int face = is_front ? 0 : 1;
   const int n = ks.attribute_count[face];
   const std::int32_t* offsets = ks.attribute_offset[face];
-  void* memory = arena.allocate(sizeof(KernelTriangle) + 3 * sizeof(float) * std::size_t(n), alignof(KernelTriangle));
+  const std::size_t floats = n ? 3 * std::size_t(n) + kKernelAttributeSlack : 0;
+  void* memory = arena.allocate(sizeof(KernelTriangle) + sizeof(float) * floats, alignof(KernelTriangle));
   auto* t = new (memory) KernelTriangle;
   float* attr = n ? reinterpret_cast<float*>(static_cast<unsigned char*>(memory) + sizeof(KernelTriangle)) : nullptr;
   t->draw = &d;
@@ -221,6 +222,7 @@ inline const KernelTriangle* materialize(const KernelDraw& d, const Lanes& L, in
     attr[3 * i + 1] = v1[4 + offsets[i]] - a0;
     attr[3 * i + 2] = v2[4 + offsets[i]] - a0;
   }
+  if (n) std::memset(attr + 3 * n, 0, sizeof(float) * kKernelAttributeSlack);
   t->attributes = attr;
   return t;
 }

@@ -375,20 +375,30 @@ inline vd floor_d(vd a) {
 #endif
 }
 
+#if defined(SHADE_SIMD_AVX2)
+// The first 4 floats of each of 8 rows as 4 vectors of 8 (lane j of out[c] is rows[j][c]):
+// rows j and j + 4 share a register, then the 4 x 4 transpose in each 128-bit half.
+inline void transpose8x4(const float* const* rows, __m256 out[4]) {
+  __m256 r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[i])), _mm_loadu_ps(rows[i + 4]), 1);
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  out[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+  out[1] = _mm256_shuffle_ps(t0, t2, 0xee);
+  out[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+  out[3] = _mm256_shuffle_ps(t1, t3, 0xee);
+}
+#endif
+
 // The first 4 floats of each of kD rows as 4 vectors of kD lanes (lane j of out[c] is
 // rows[j][c]): the window position at the start of a vertex record, or a clip position. Loads
 // and shuffles: building vectors from scalars stored to memory would stall on store forwarding.
 inline void transpose_rows4(const float* const* rows, vfh out[4]) {
 #if defined(SHADE_SIMD_AVX512)
   __m256 r[4];
-  for (int i = 0; i < 4; ++i)
-    r[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(rows[i])), _mm_loadu_ps(rows[i + 4]), 1);
-  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-  out[0] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t0, t2, 0x44));
-  out[1] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t0, t2, 0xee));
-  out[2] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t1, t3, 0x44));
-  out[3] = reinterpret_cast<vfh>(_mm256_shuffle_ps(t1, t3, 0xee));
+  transpose8x4(rows, r);
+  for (int c = 0; c < 4; ++c) out[c] = reinterpret_cast<vfh>(r[c]);
 #elif defined(SHADE_SIMD_AVX2)
   __m128 r0 = _mm_loadu_ps(rows[0]), r1 = _mm_loadu_ps(rows[1]), r2 = _mm_loadu_ps(rows[2]), r3 = _mm_loadu_ps(rows[3]);
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
@@ -399,6 +409,40 @@ inline void transpose_rows4(const float* const* rows, vfh out[4]) {
 #else
   for (int c = 0; c < 4; ++c)
     for (int j = 0; j < kD; ++j) std::memcpy(reinterpret_cast<float*>(&out[c]) + j, rows[j] + c, sizeof(float));
+#endif
+}
+
+// The same for kLanes rows into full vectors (lane j of out[c] is rows[j][c]): per-lane records
+// (each lane's triangle) as vectors. AVX-512: rows j, j + 4, j + 8 and j + 12 share a register.
+inline void transpose_columns4(const float* const* rows, vf out[4]) {
+#if defined(SHADE_SIMD_AVX512)
+  __m512 r[4];
+  for (int i = 0; i < 4; ++i) {
+    __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(rows[i]));
+    v = _mm512_insertf32x4(v, _mm_loadu_ps(rows[i + 4]), 1);
+    v = _mm512_insertf32x4(v, _mm_loadu_ps(rows[i + 8]), 2);
+    r[i] = _mm512_insertf32x4(v, _mm_loadu_ps(rows[i + 12]), 3);
+  }
+  const __m512 t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
+  const __m512 t2 = _mm512_unpacklo_ps(r[2], r[3]), t3 = _mm512_unpackhi_ps(r[2], r[3]);
+  out[0] = reinterpret_cast<vf>(_mm512_shuffle_ps(t0, t2, 0x44));
+  out[1] = reinterpret_cast<vf>(_mm512_shuffle_ps(t0, t2, 0xee));
+  out[2] = reinterpret_cast<vf>(_mm512_shuffle_ps(t1, t3, 0x44));
+  out[3] = reinterpret_cast<vf>(_mm512_shuffle_ps(t1, t3, 0xee));
+#elif defined(SHADE_SIMD_AVX2)
+  __m256 r[4];
+  transpose8x4(rows, r);
+  for (int c = 0; c < 4; ++c) out[c] = reinterpret_cast<vf>(r[c]);
+#elif defined(SHADE_SIMD_SSE2)
+  __m128 r0 = _mm_loadu_ps(rows[0]), r1 = _mm_loadu_ps(rows[1]), r2 = _mm_loadu_ps(rows[2]), r3 = _mm_loadu_ps(rows[3]);
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  out[0] = reinterpret_cast<vf>(r0);
+  out[1] = reinterpret_cast<vf>(r1);
+  out[2] = reinterpret_cast<vf>(r2);
+  out[3] = reinterpret_cast<vf>(r3);
+#else
+  for (int c = 0; c < 4; ++c)
+    for (int j = 0; j < kLanes; ++j) std::memcpy(reinterpret_cast<float*>(&out[c]) + j, rows[j] + c, sizeof(float));
 #endif
 }
 

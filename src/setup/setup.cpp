@@ -414,7 +414,8 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const SetupState& st, con
   const int n = ks.attribute_count[face];
   const std::int32_t* offsets = ks.attribute_offset[face];
   static_assert(sizeof(TriangleSetup) % alignof(float) == 0);
-  void* memory = arena.allocate(sizeof(TriangleSetup) + 3 * sizeof(float) * std::size_t(n), alignof(TriangleSetup));
+  const std::size_t floats = n ? 3 * std::size_t(n) + kKernelAttributeSlack : 0;
+  void* memory = arena.allocate(sizeof(TriangleSetup) + sizeof(float) * floats, alignof(TriangleSetup));
   auto* t = new (memory) TriangleSetup;
   float* attr = n ? reinterpret_cast<float*>(static_cast<unsigned char*>(memory) + sizeof(TriangleSetup)) : nullptr;
   t->state = st.draw;
@@ -480,6 +481,7 @@ const TriangleSetup* setup_triangle(FrameArena& arena, const SetupState& st, con
     attr[3 * i + 1] = v[1][4 + offsets[i]] - a0;
     attr[3 * i + 2] = v[2][4 + offsets[i]] - a0;
   }
+  if (n) std::memset(attr + 3 * n, 0, sizeof(float) * kKernelAttributeSlack);
   t->attributes = attr;
   return t;
 }
