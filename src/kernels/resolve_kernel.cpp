@@ -88,6 +88,7 @@ public:
         while (end < tile_.width && row[end] == w) ++end;
         add_run(*triangles_[w - 1], tile_.x + x, tile_.x + end, tile_.y + y);
         x = end;
+        if (!lit_) x = add_unlit_pixels(row, x, y);
       }
     }
     flush();
@@ -100,7 +101,8 @@ private:
   // `room` more pixels.
   void begin(const KernelTriangle& t, int room) {
     const KernelPhong& p = t.draw->phong;
-    const bool back = t.back_face && p.two_sided;
+    // (Unlit batches take their colours from each triangle: the face does not split them.)
+    const bool back = t.back_face && p.two_sided && p.shader == kShaderPhong;
     if (draw_ != t.draw || back != back_ || n_ + room > kBatch) {
       flush();
       draw_ = t.draw;
@@ -162,6 +164,27 @@ private:
       s_.pixel_y[n_] = y;
       ++n_;
     }
+  }
+
+  // The pixels from x on of tile row y whose winners are of the textured flat or Gouraud batch's
+  // draw, while the batch has room (whatever triangle each is of: no runs needed); returns the
+  // first pixel left.
+  int add_unlit_pixels(const std::int32_t* row, int x, int y) {
+    const KernelDraw* draw = draw_;
+    const std::int32_t px = tile_.x, py = tile_.y + y;
+    int n = n_;
+    for (; x < tile_.width && n < kBatch; ++x) {
+      const std::int32_t w = row[x];
+      if (w == 0) break;
+      const KernelTriangle* t = triangles_[w - 1];
+      if (t->draw != draw) break;
+      s_.triangle[n] = t;
+      s_.pixel_x[n] = px + x;
+      s_.pixel_y[n] = py;
+      ++n;
+    }
+    n_ = n;
+    return x;
   }
 
   void add(const KernelTriangle& t, int x, int y) {
