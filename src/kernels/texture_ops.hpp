@@ -48,19 +48,21 @@ inline vf wrap_coordinate(std::int32_t mode, vf s, vf n) {
   return select(r == r, r, splat(0.0f));
 }
 
-// wrap_index() for indices the filters make: REPEAT and CLAMP_TO_EDGE within [0, n); CLAMP
-// keeps -1 and n (the border), `inside` false there.
-inline vi wrap_index(std::int32_t mode, vi i, vi n, vi& inside) {
+// wrap_index() for indices the filters make, for wrap mode M: REPEAT and CLAMP_TO_EDGE within
+// [0, n); CLAMP keeps -1 and n (the border), `inside` false there.
+template <std::int32_t M> inline vi wrap_index(vi i, vi n, vi& inside) {
   inside = splat_i(-1);
-  if (mode == kRepeat) {
+  if constexpr (M == kRepeat) {
     // Within [-1, n] here: the fractional coordinate times n, minus one half at most.
     const vi m = select_i(i < 0, i + n, i);
     return select_i(m >= n, m - n, m);
+  } else if constexpr (M == kClampToEdge) {
+    return select_i(i < 0, splat_i(0), select_i(i >= n, n - 1, i));
+  } else {
+    const vi c = select_i(i < -1, splat_i(-1), select_i(i > n, n, i));
+    inside = (c >= 0) & (c < n);
+    return c;
   }
-  if (mode == kClampToEdge) return select_i(i < 0, splat_i(0), select_i(i >= n, n - 1, i));
-  const vi c = select_i(i < -1, splat_i(-1), select_i(i > n, n, i));
-  inside = (c >= 0) & (c < n);
-  return c;
 }
 
 // One level's geometry per lane: its size and where its texels start in the array, read once
@@ -72,30 +74,26 @@ inline LevelLanes level_lanes(const KernelTexture& t, vi level) {
   return {gather_i(t.width, level), gather_i(t.height, level), gather_i(t.origin, level), gather_i(t.row, level)};
 }
 
-// The texels at (i, j) of a level as floats in [0, 1]; the border colour where CLAMP reaches a
-// border the image lacks.
-inline void texel(const KernelTexture& t, const LevelLanes& lv, vi i, vi j, vf out[4]) {
-  vi in_s, in_t = splat_i(-1);
-  i = wrap_index(t.wrap_s, i, lv.width, in_s);
-  if (t.dimensions == 2) j = wrap_index(t.wrap_t, j, lv.height, in_t);
-  else j = splat_i(0);
-  const vi packed = gather_i(reinterpret_cast<const std::int32_t*>(t.texels), lv.origin + j * lv.row + i);
-  // Only CLAMP without an image border can reach the border colour.
-  const bool may_border = t.border == 0 && (t.wrap_s == kClamp || (t.dimensions == 2 && t.wrap_t == kClamp));
-  const vi border = ~(in_s & in_t);
+// The texels at `index` in the texel array as floats in [0, 1]; the border colour outside
+// (`inside` false) where CLAMP may reach a border the image lacks.
+inline void texel(const KernelTexture& t, vi index, vi inside, bool may_border, vf out[4]) {
+  const vi packed = gather_i(reinterpret_cast<const std::int32_t*>(t.texels), index);
   for (int c = 0; c < 4; ++c) {
     const vf v = to_float((packed >> (8 * c)) & 0xff) * (1.0f / 255.0f);
-    out[c] = may_border ? select(border, splat(t.border_color[c]), v) : v;
+    out[c] = may_border ? select(inside, v, splat(t.border_color[c])) : v;
   }
 }
 
-// filter_level(): nearest or linear (per lane) within one level (per lane).
+// filter_level(): nearest or linear (per lane) within one level (per lane), for a texture of
+// `Dims` dimensions wrapped WS and WT. A texel's wrapped column and row are shared by the two
+// texels on it.
+template <int Dims, std::int32_t WS, std::int32_t WT>
 inline void filter_level(const KernelTexture& t, vi level, vi linear, vf s, vf tc, vf out[4]) {
-  const bool two = t.dimensions == 2;
+  constexpr bool two = Dims == 2;
   const LevelLanes lv = level_lanes(t, level);
   const vf wf = to_float(lv.width), hf = to_float(lv.height);
-  const vf u = wrap_coordinate(t.wrap_s, s, wf) * wf;
-  const vf v = two ? wrap_coordinate(t.wrap_t, tc, hf) * hf : splat(0.0f);
+  const vf u = wrap_coordinate(WS, s, wf) * wf;
+  const vf v = two ? wrap_coordinate(WT, tc, hf) * hf : splat(0.0f);
   // Nearest: floor(u), the last texel for u = n; linear: floor(u - 1/2) and its fraction.
   const vf fu = u - 0.5f, fv = v - 0.5f;
   const vf flu = vfloor(fu), flv = vfloor(fv);
@@ -104,22 +102,33 @@ inline void filter_level(const KernelTexture& t, vi level, vi linear, vf s, vf t
   const vi j0 = two ? select_i(linear, to_int_trunc(flv), nj) : splat_i(0);
   const vf a = select(linear, fu - flu, splat(0.0f));
   const vf b = two ? select(linear, fv - flv, splat(0.0f)) : splat(0.0f);
-  vf t00[4], t10[4];
-  texel(t, lv, i0, j0, t00);
-  texel(t, lv, i0 + 1, j0, t10);
-  if (!two) {
-    for (int c = 0; c < 4; ++c) out[c] = (1.0f - a) * t00[c] + a * t10[c];
-    return;
+  // Only CLAMP without an image border can reach the border colour.
+  const bool may_border = (WS == kClamp || (two && WT == kClamp)) && t.border == 0;
+  vi in_s0, in_s1, in_t0 = splat_i(-1), in_t1 = splat_i(-1);
+  const vi c0 = wrap_index<WS>(i0, lv.width, in_s0), c1 = wrap_index<WS>(i0 + 1, lv.width, in_s1);
+  vi r0 = lv.origin, r1 = lv.origin;  // the rows' first texels
+  if constexpr (two) {
+    r0 += wrap_index<WT>(j0, lv.height, in_t0) * lv.row;
+    r1 += wrap_index<WT>(j0 + 1, lv.height, in_t1) * lv.row;
   }
-  vf t01[4], t11[4];
-  texel(t, lv, i0, j0 + 1, t01);
-  texel(t, lv, i0 + 1, j0 + 1, t11);
-  for (int c = 0; c < 4; ++c)
-    out[c] = (1.0f - a) * (1.0f - b) * t00[c] + a * (1.0f - b) * t10[c] + (1.0f - a) * b * t01[c] + a * b * t11[c];
+  vf t00[4], t10[4];
+  texel(t, r0 + c0, in_s0 & in_t0, may_border, t00);
+  texel(t, r0 + c1, in_s1 & in_t0, may_border, t10);
+  if constexpr (!two) {
+    for (int c = 0; c < 4; ++c) out[c] = (1.0f - a) * t00[c] + a * t10[c];
+  } else {
+    vf t01[4], t11[4];
+    texel(t, r1 + c0, in_s0 & in_t1, may_border, t01);
+    texel(t, r1 + c1, in_s1 & in_t1, may_border, t11);
+    for (int c = 0; c < 4; ++c)
+      out[c] = (1.0f - a) * (1.0f - b) * t00[c] + a * (1.0f - b) * t10[c] + (1.0f - a) * b * t01[c] + a * b * t11[c];
+  }
 }
 
-// sample_texture(): the texel at (s, t) for level of detail `lam`, per lane.
-inline void sample(const KernelTexture& t, vf s, vf tc, vf lam, vf out[4]) {
+// sample_texture(): the texel at (s, t) for level of detail `lam`, per lane, for a texture of
+// `Dims` dimensions wrapped WS and WT (out of line: one copy per kind of texture).
+template <int Dims, std::int32_t WS, std::int32_t WT>
+__attribute__((noinline)) void sample_as(const KernelTexture& t, const vf& s, const vf& tc, const vf& lam, vf out[4]) {
   const vi mag = ~(lam > t.lod_switch);
   const float q = float(t.levels - 1);
   const std::int32_t f = t.min_filter;
@@ -140,12 +149,28 @@ inline void sample(const KernelTexture& t, vf s, vf tc, vf lam, vf out[4]) {
   const vi linear = select_i(mag, splat_i(t.mag_filter == kLinear ? -1 : 0), min_linear);
   d1 = select_i(mag, splat_i(0), d1);
   d2 = select_i(mag, splat_i(0), d2);
-  filter_level(t, d1, linear, s, tc, out);
+  filter_level<Dims, WS, WT>(t, d1, linear, s, tc, out);
   const vi two_levels = d2 != d1;
   if (!any(two_levels)) return;
   vf second[4];
-  filter_level(t, d2, linear, s, tc, second);
+  filter_level<Dims, WS, WT>(t, d2, linear, s, tc, second);
   for (int c = 0; c < 4; ++c) out[c] = select(two_levels, (1.0f - weight) * out[c] + weight * second[c], out[c]);
+}
+
+template <int Dims, std::int32_t WS>
+inline void sample_wrap_t(const KernelTexture& t, const vf& s, const vf& tc, const vf& lam, vf out[4]) {
+  if (Dims == 1 || t.wrap_t == kRepeat) return sample_as<Dims, WS, kRepeat>(t, s, tc, lam, out);
+  if (t.wrap_t == kClamp) return sample_as<Dims, WS, kClamp>(t, s, tc, lam, out);
+  return sample_as<Dims, WS, kClampToEdge>(t, s, tc, lam, out);
+}
+template <int Dims> inline void sample_wrap(const KernelTexture& t, const vf& s, const vf& tc, const vf& lam, vf out[4]) {
+  if (t.wrap_s == kRepeat) return sample_wrap_t<Dims, kRepeat>(t, s, tc, lam, out);
+  if (t.wrap_s == kClamp) return sample_wrap_t<Dims, kClamp>(t, s, tc, lam, out);
+  return sample_wrap_t<Dims, kClampToEdge>(t, s, tc, lam, out);
+}
+inline void sample(const KernelTexture& t, vf s, vf tc, vf lam, vf out[4]) {
+  if (t.dimensions == 2) return sample_wrap<2>(t, s, tc, lam, out);
+  return sample_wrap<1>(t, s, tc, lam, out);
 }
 
 // texture_function(): the environment with the fragment's colour c (rgba) and the texel.
