@@ -211,11 +211,13 @@ constexpr std::int32_t kLogicCopy = 3;  // GL_COPY - GL_CLEAR
 // Enumerations in shade::TextureFilter, TextureWrap, TextureFormat and TextureFunction's order
 // (fragment/ static_asserts them).
 constexpr int kKernelMaxTextureLevels = 15;
+static_assert(kKernelMaxTextureLevels <= 16);
 struct KernelTexture {
   const std::uint32_t* texels;
-  std::int32_t origin[kKernelMaxTextureLevels];  // index of level k's texel (0, 0)
-  std::int32_t row[kKernelMaxTextureLevels];     // texels from one row to the next
-  std::int32_t width[kKernelMaxTextureLevels], height[kKernelMaxTextureLevels];
+  // Per level (16 slots, the last unused, for lookup16() in simd.hpp):
+  std::int32_t origin[16];  // index of level k's texel (0, 0)
+  std::int32_t row[16];     // texels from one row to the next
+  std::int32_t width[16], height[16];
   std::int32_t levels;      // the minification filter reads levels [0, levels)
   std::int32_t dimensions;  // 1 or 2
   std::int32_t border;      // the image has a border (CLAMP reads it), else the border colour

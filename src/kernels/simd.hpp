@@ -102,6 +102,22 @@ inline vi gather_i(const std::int32_t* base, vi idx) {
 #endif
 }
 inline void store_i(std::int32_t* p, vi v) { std::memcpy(p, &v, sizeof v); }
+// table[idx[i]] for every lane from a table of 16 (0 <= idx < 16): register permutes where the
+// ISA has them (cheaper than a gather's memory accesses).
+inline vi lookup16(const std::int32_t* table, vi idx) {
+#if defined(SHADE_SIMD_AVX512)
+  return reinterpret_cast<vi>(_mm512_permutexvar_epi32(reinterpret_cast<__m512i>(idx), _mm512_loadu_si512(table)));
+#elif defined(SHADE_SIMD_AVX2)
+  const __m256i i = reinterpret_cast<__m256i>(idx);
+  const __m256i lo = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(table)), i);
+  const __m256i hi = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(table + 8)), i);
+  return reinterpret_cast<vi>(_mm256_blendv_epi8(lo, hi, _mm256_cmpgt_epi32(i, _mm256_set1_epi32(7))));
+#else
+  vi v;
+  for (int k = 0; k < kLanes; ++k) v[k] = table[idx[k]];
+  return v;
+#endif
+}
 inline vf select(vi mask, vf a, vf b) { return mask ? a : b; }
 inline vi select_i(vi mask, vi a, vi b) { return mask ? a : b; }
 inline vf min(vf a, vf b) { return a < b ? a : b; }

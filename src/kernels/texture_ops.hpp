@@ -70,8 +70,12 @@ template <std::int32_t M> inline vi wrap_index(vi i, vi n, vi& inside) {
 struct LevelLanes {
   vi width, height, origin, row;
 };
+// (Most vectors read one level in all lanes: neighbouring pixels have nearly the same level of
+// detail.)
 inline LevelLanes level_lanes(const KernelTexture& t, vi level) {
-  return {gather_i(t.width, level), gather_i(t.height, level), gather_i(t.origin, level), gather_i(t.row, level)};
+  const std::int32_t l0 = level[0];
+  if (bits(level == l0) == (1u << kLanes) - 1u) return {splat_i(t.width[l0]), splat_i(t.height[l0]), splat_i(t.origin[l0]), splat_i(t.row[l0])};
+  return {lookup16(t.width, level), lookup16(t.height, level), lookup16(t.origin, level), lookup16(t.row, level)};
 }
 
 // The texels at `index` in the texel array as floats in [0, 1]; the border colour outside
