@@ -87,10 +87,13 @@ fi
 [ -x "$bin/shade_gl_bench_shade" ] || { shade_gl=0; [[ $shade_problem == *"GL side"* ]] || shade_problem+="compare.sh: $bin/shade_gl_bench_shade is missing"$'\n'; }
 [ -x "$bin/shade_cpp_bench" ] || { shade_cpp=0; [[ $shade_problem == *"C++ side"* ]] || shade_problem+="compare.sh: $bin/shade_cpp_bench is missing"$'\n'; }
 if [ -n "$shade_problem" ]; then printf '%s' "$shade_problem" >&2; fi
+baseline_extras=0  # the baseline textures, blends and fogs (its harness takes --texture, --blend, --fog)
 if [ -n "$baseline" ]; then
   for p in shade_gl_bench_shade shade_cpp_bench; do
     [ -x "$baseline/bin/$p" ] || { echo "compare.sh: --baseline $baseline has no bin/$p" >&2; exit 2; }
   done
+  baseline_help=$("$baseline/bin/shade_cpp_bench" --help 2>&1 || true)
+  if [[ $baseline_help == *--fog* ]]; then baseline_extras=1; fi
 fi
 
 # ---- running ---------------------------------------------------------------------------------
@@ -172,7 +175,7 @@ for scene in "${scene_list[@]}"; do
     if [ $shade_cpp -eq 1 ]; then
       c+=" $(run "$scene shade-cpp" "$out/$scene.shade-cpp.png" "$bin/shade_cpp_bench" "${args[@]}" --threads 2)"
     fi
-    if [ -n "$baseline" ] && [[ $scene != *-tex && $scene != *-blend && $scene != *-fog ]]; then  # an older build may not texture, blend or fog
+    if [ -n "$baseline" ] && { [ $baseline_extras -eq 1 ] || [[ $scene != *-tex && $scene != *-blend && $scene != *-fog ]]; }; then  # an older build may not texture, blend or fog
       bg+=" $(run "$scene baseline shade-gl" "$out/$scene.baseline-gl.png" "${shade_env[@]}" "$baseline/bin/shade_gl_bench_shade" "${args[@]}")"
       bc+=" $(run "$scene baseline shade-cpp" "$out/$scene.baseline-cpp.png" "$baseline/bin/shade_cpp_bench" "${args[@]}" --threads 2)"
     fi

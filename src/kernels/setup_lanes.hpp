@@ -175,6 +175,43 @@ inline const float* lane_flat_color(const KernelSetup& ks, const Lanes& L, int j
   return L.rec[2][j] + 4 + ks.flat_color_offset[L.front[j] ? 0 : 1];
 }
 
+// Attributes [first, first + n) of a triangle with vertices v0, v1, v2 (counter-clockwise) as
+// setup_triangle() lays them out: for each, the value at v0 and the differences to v1 and v2.
+// Four at a time where their offsets are consecutive (the common case), interleaved in registers.
+__attribute__((always_inline)) inline void triangle_attributes(const float* v0, const float* v1, const float* v2,
+                                                               const std::int32_t* offsets, int first, int n,
+                                                               float* out) {
+  typedef float f4 __attribute__((vector_size(16)));
+  int i = first;
+  for (; i + 4 <= first + n; i += 4) {
+    const int o = 4 + offsets[i];
+    if (offsets[i + 1] != offsets[i] + 1 || offsets[i + 2] != offsets[i] + 2 || offsets[i + 3] != offsets[i] + 3) break;
+    f4 a, b, c;
+    std::memcpy(&a, v0 + o, sizeof a);
+    std::memcpy(&b, v1 + o, sizeof b);
+    std::memcpy(&c, v2 + o, sizeof c);
+    b -= a;
+    c -= a;
+    const f4 ab_lo = __builtin_shufflevector(a, b, 0, 4, 1, 5);  // a0 b0 a1 b1
+    const f4 ab_hi = __builtin_shufflevector(a, b, 2, 6, 3, 7);  // a2 b2 a3 b3
+    const f4 r0 = __builtin_shufflevector(ab_lo, c, 0, 1, 4, 2);  // a0 b0 c0 a1
+    const f4 r1 = __builtin_shufflevector(__builtin_shufflevector(ab_lo, c, 3, 5, 3, 5), ab_hi, 0, 1, 4, 5);  // b1 c1 a2 b2
+    const f4 r2 = __builtin_shufflevector(ab_hi, c, 6, 2, 3, 7);  // c2 a3 b3 c3
+    float* to = out + 3 * (i - first);
+    std::memcpy(to, &r0, sizeof r0);
+    std::memcpy(to + 4, &r1, sizeof r1);
+    std::memcpy(to + 8, &r2, sizeof r2);
+  }
+  for (; i < first + n; ++i) {
+    const int o = 4 + offsets[i];
+    const float a0 = v0[o];
+    float* to = out + 3 * (i - first);
+    to[0] = a0;
+    to[1] = v1[o] - a0;
+    to[2] = v2[o] - a0;
+  }
+}
+
 // Lane j as setup_triangle() lays a triangle out (attributes after it), in `arena`.
 inline const KernelTriangle* materialize(const KernelDraw& d, const Lanes& L, int j, FrameArena& arena) {
   const KernelSetup& ks = d.setup;
@@ -216,12 +253,7 @@ inline const KernelTriangle* materialize(const KernelDraw& d, const Lanes& L, in
     t->bw2 = KernelPlane{L.b2p[0][j], L.b2p[1][j], L.b2p[2][j]};
   }
   t->attribute_count = n;
-  for (int i = 0; i < n; ++i) {
-    const float a0 = v0[4 + offsets[i]];
-    attr[3 * i + 0] = a0;
-    attr[3 * i + 1] = v1[4 + offsets[i]] - a0;
-    attr[3 * i + 2] = v2[4 + offsets[i]] - a0;
-  }
+  triangle_attributes(v0, v1, v2, offsets, 0, n, attr);
   if (n) std::memset(attr + 3 * n, 0, sizeof(float) * kKernelAttributeSlack);
   t->attributes = attr;
   return t;
