@@ -92,7 +92,7 @@ inline void texel(const KernelTexture& t, vi index, vi inside, bool may_border, 
 // `Dims` dimensions wrapped WS and WT. A texel's wrapped column and row are shared by the two
 // texels on it.
 template <int Dims, std::int32_t WS, std::int32_t WT>
-inline void filter_level(const KernelTexture& t, vi level, vi linear, vf s, vf tc, vf out[4]) {
+__attribute__((always_inline)) inline void filter_level(const KernelTexture& t, vi level, vi linear, vf s, vf tc, vf out[4]) {
   constexpr bool two = Dims == 2;
   const LevelLanes lv = level_lanes(t, level);
   const vf wf = to_float(lv.width), hf = to_float(lv.height);
