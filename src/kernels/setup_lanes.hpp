@@ -83,8 +83,7 @@ inline bool compute_lanes(const KernelSetup& ks, const std::uint32_t* indices, s
   const vd x1 = vmin(floor_d((vmax(xa, vmax(xb, xc)) - double(kSubpixels / 2)) * kInvSub) + 1.0, splat_d(ks.rx1));
   const vd y1 = vmin(floor_d((vmax(ya, vmax(yb, yc)) - double(kSubpixels / 2)) * kInvSub) + 1.0, splat_d(ks.ry1));
   rejected |= ~(x0 < x1) | ~(y0 < y1);
-  for (int j = 0; j < count; ++j)
-    if (rejected[j]) return false;
+  if (bits_d(rejected) & ((1u << count) - 1u)) return false;
 
   // Counter-clockwise order: vertices 1 and 2 swap in a clockwise triangle.
   const vd x[3] = {xa, sel(ccw, xb, xc), sel(ccw, xc, xb)};
@@ -126,7 +125,11 @@ inline bool compute_lanes(const KernelSetup& ks, const std::uint32_t* indices, s
     const vd q = floor_d(cprime * kInvSub);
     const vd rem = cprime - q * double(kSubpixels);
     const vd cd = q + sel((rem > 0.0) | own, splat_d(1.0), splat_d(0.0));
-    const vl ck = __builtin_convertvector(cd, vl);
+    // cd is a whole number under 2^51 in magnitude, so its int64 is the low bits of
+    // cd + 1.5 * 2^52 (exact, with the exponent of 2^52) less those of 1.5 * 2^52: two
+    // operations where AVX2 and SSE2, lacking a double to int64 conversion, would go lane by lane.
+    const vd magic = splat_d(0x1.8p52);
+    const vl ck = reinterpret_cast<vl>(cd + magic) - reinterpret_cast<vl>(magic);
     std::memcpy(L.c[k], &ck, sizeof ck);
     fits &= (cd < kC) & (cd > -kC) & (dy < kAB) & (dy > -kAB) & (dx < kAB) & (dx > -kAB);
     put_i(L.a[k], -dy);

@@ -195,6 +195,20 @@ inline unsigned bits(vi m) {
 #endif
 }
 inline bool any(vi m) { return bits(m) != 0; }
+// The same for the kD lanes of a vd comparison.
+inline unsigned bits_d(vl m) {
+#if defined(SHADE_SIMD_AVX512)
+  return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m));
+#elif defined(SHADE_SIMD_AVX2)
+  return unsigned(_mm256_movemask_pd(reinterpret_cast<__m256d>(m)));
+#elif defined(SHADE_SIMD_SSE2)
+  return unsigned(_mm_movemask_pd(reinterpret_cast<__m128d>(m)));
+#else
+  unsigned b = 0;
+  for (int i = 0; i < kD; ++i) b |= (m[i] ? 1u : 0u) << i;
+  return b;
+#endif
+}
 
 // Blocks of pixels: the lanes as BW columns by kLanes / BW rows, row r in lanes
 // [r * BW, (r + 1) * BW). load_rows reads `rows` rows of BW values, `stride` elements apart
