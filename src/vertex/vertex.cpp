@@ -422,8 +422,15 @@ void write_texcoords(const DrawCall& call, const VaryingLayout& layout, const No
                      std::size_t count, float* out) {
   if (layout.texcoord < 0) return;
   const std::size_t stride = std::size_t(layout.stride());
+  // Without texgen and with the identity texture matrix (the common case), the coordinates as
+  // given: the matrix is skipped as Mesa skips it, which keeps infinities (0 * inf would be NaN).
+  bool generated = false;
+  for (const TexGen& g : call.texturing.texgen) generated |= g.enabled;
+  const bool as_given = !generated && call.texturing.texture_matrix == glm::mat4(1.0f);
   for (std::size_t k = 0; k < count; ++k) {
-    const glm::vec4 tc = vertex_texcoord(call, nt, first + k);
+    const glm::vec4 tc = !as_given              ? vertex_texcoord(call, nt, first + k)
+                         : call.texcoords.empty() ? call.texcoord
+                                                  : call.texcoords.at(first + k, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     float* v = out + k * stride + 4 + layout.texcoord;
     for (int c = 0; c < 4; ++c) v[c] = tc[c];
   }
