@@ -92,7 +92,8 @@ inline void texel(const KernelTexture& t, vi index, vi inside, bool may_border, 
 // `Dims` dimensions wrapped WS and WT. A texel's wrapped column and row are shared by the two
 // texels on it.
 template <int Dims, std::int32_t WS, std::int32_t WT>
-__attribute__((always_inline)) inline void filter_level(const KernelTexture& t, vi level, vi linear, vf s, vf tc, vf out[4]) {
+__attribute__((always_inline)) inline void filter_level(const KernelTexture& t, vi level, vi linear, bool all_linear, vf s,
+                                                        vf tc, vf out[4]) {
   constexpr bool two = Dims == 2;
   const LevelLanes lv = level_lanes(t, level);
   const vf wf = to_float(lv.width), hf = to_float(lv.height);
@@ -101,11 +102,15 @@ __attribute__((always_inline)) inline void filter_level(const KernelTexture& t, 
   // Nearest: floor(u), the last texel for u = n; linear: floor(u - 1/2) and its fraction.
   const vf fu = u - 0.5f, fv = v - 0.5f;
   const vf flu = vfloor(fu), flv = vfloor(fv);
-  const vi ni = vmin_i(to_int_trunc(vfloor(u)), lv.width - 1), nj = vmin_i(to_int_trunc(vfloor(v)), lv.height - 1);
-  const vi i0 = select_i(linear, to_int_trunc(flu), ni);
-  const vi j0 = two ? select_i(linear, to_int_trunc(flv), nj) : splat_i(0);
-  const vf a = select(linear, fu - flu, splat(0.0f));
-  const vf b = two ? select(linear, fv - flv, splat(0.0f)) : splat(0.0f);
+  vi i0 = to_int_trunc(flu), j0 = two ? to_int_trunc(flv) : splat_i(0);
+  vf a = fu - flu, b = two ? fv - flv : splat(0.0f);
+  if (!all_linear) {  // (linear filters in every lane, the common case, need no nearest texel)
+    const vi ni = vmin_i(to_int_trunc(vfloor(u)), lv.width - 1), nj = vmin_i(to_int_trunc(vfloor(v)), lv.height - 1);
+    i0 = select_i(linear, i0, ni);
+    if (two) j0 = select_i(linear, j0, nj);
+    a = select(linear, a, splat(0.0f));
+    if (two) b = select(linear, b, splat(0.0f));
+  }
   // Only CLAMP without an image border can reach the border colour.
   const bool may_border = (WS == kClamp || (two && WT == kClamp)) && t.border == 0;
   vi in_s0, in_s1, in_t0 = splat_i(-1), in_t1 = splat_i(-1);
@@ -153,11 +158,12 @@ __attribute__((noinline)) void sample_as(const KernelTexture& t, const vf& s, co
   const vi linear = select_i(mag, splat_i(t.mag_filter == kLinear ? -1 : 0), min_linear);
   d1 = select_i(mag, splat_i(0), d1);
   d2 = select_i(mag, splat_i(0), d2);
-  filter_level<Dims, WS, WT>(t, d1, linear, s, tc, out);
+  const bool all_linear = t.mag_filter == kLinear && (f == kLinear || f == kLinearMipmapNearest || f == kLinearMipmapLinear);
+  filter_level<Dims, WS, WT>(t, d1, linear, all_linear, s, tc, out);
   const vi two_levels = d2 != d1;
   if (!any(two_levels)) return;
   vf second[4];
-  filter_level<Dims, WS, WT>(t, d2, linear, s, tc, second);
+  filter_level<Dims, WS, WT>(t, d2, linear, all_linear, s, tc, second);
   for (int c = 0; c < 4; ++c) out[c] = select(two_levels, (1.0f - weight) * out[c] + weight * second[c], out[c]);
 }
 
