@@ -99,11 +99,7 @@ struct FromLanes {
   // Attribute i as materialize() computes it, in `one` (valid until the next call).
   float one[3];
   const float* attribute(int i) {
-    const int offset = 4 + d.setup.attribute_offset[L.front[j] ? 0 : 1][i];
-    const float v0 = L.rec[0][j][offset];
-    one[0] = v0;
-    one[1] = lane_v1(L, j)[offset] - v0;
-    one[2] = lane_v2(L, j)[offset] - v0;
+    triangle_attribute(L.rec[0][j], lane_v1(L, j), lane_v2(L, j), 4 + d.setup.attribute_offset[L.front[j] ? 0 : 1][i], one);
     return one;
   }
   int attribute_count() const { return d.setup.attribute_count[L.front[j] ? 0 : 1]; }
@@ -120,13 +116,8 @@ struct FromLanes {
     const std::int32_t* offsets = d.setup.attribute_offset[L.front[j] ? 0 : 1];
     const float* v1 = lane_v1(L, j);
     const float* v2 = lane_v2(L, j);
-    for (int c = 0; c < n; ++c) {
-      const int o = 4 + offsets[first + c];
-      const float a0 = L.rec[0][j][o];
-      at[3 * c] = a0;
-      at[3 * c + 1] = v1[o] - a0;
-      at[3 * c + 2] = v2[o] - a0;
-    }
+    // (One at a time: triangle_attributes()' groups of four made GCC unroll the colours less.)
+    for (int c = 0; c < n; ++c) triangle_attribute(L.rec[0][j], v1, v2, 4 + offsets[first + c], at + 3 * c);
     return at;
   }
   // The four colour attributes, worked out at the triangle's first block and kept for the

@@ -178,6 +178,16 @@ inline const float* lane_flat_color(const KernelSetup& ks, const Lanes& L, int j
   return L.rec[2][j] + 4 + ks.flat_color_offset[L.front[j] ? 0 : 1];
 }
 
+// The attribute at record offset o of a triangle with vertices v0, v1, v2 (counter-clockwise) as
+// setup_triangle() lays it out: its value at v0 and the differences to v1 and v2.
+__attribute__((always_inline)) inline void triangle_attribute(const float* v0, const float* v1, const float* v2, int o,
+                                                              float* to) {
+  const float a0 = v0[o];
+  to[0] = a0;
+  to[1] = v1[o] - a0;
+  to[2] = v2[o] - a0;
+}
+
 // Attributes [first, first + n) of a triangle with vertices v0, v1, v2 (counter-clockwise) as
 // setup_triangle() lays them out: for each, the value at v0 and the differences to v1 and v2.
 // Four at a time where their offsets are consecutive (the common case), interleaved in registers.
@@ -205,14 +215,7 @@ __attribute__((always_inline)) inline void triangle_attributes(const float* v0, 
     std::memcpy(to + 4, &r1, sizeof r1);
     std::memcpy(to + 8, &r2, sizeof r2);
   }
-  for (; i < first + n; ++i) {
-    const int o = 4 + offsets[i];
-    const float a0 = v0[o];
-    float* to = out + 3 * (i - first);
-    to[0] = a0;
-    to[1] = v1[o] - a0;
-    to[2] = v2[o] - a0;
-  }
+  for (; i < first + n; ++i) triangle_attribute(v0, v1, v2, 4 + offsets[i], out + 3 * (i - first));
 }
 
 // Lane j as setup_triangle() lays a triangle out (attributes after it), in `arena`.

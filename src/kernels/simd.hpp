@@ -405,6 +405,18 @@ inline vd floor_d(vd a) {
 #endif
 }
 
+#if defined(SHADE_SIMD_SSE2)
+// The first 4 floats of each of 4 rows as 4 vectors of 4 (lane j of out[c] is rows[j][c]).
+inline void transpose4x4(const float* const* rows, __m128 out[4]) {
+  __m128 r0 = _mm_loadu_ps(rows[0]), r1 = _mm_loadu_ps(rows[1]), r2 = _mm_loadu_ps(rows[2]), r3 = _mm_loadu_ps(rows[3]);
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  out[0] = r0;
+  out[1] = r1;
+  out[2] = r2;
+  out[3] = r3;
+}
+#endif
+
 #if defined(SHADE_SIMD_AVX2)
 // The first 4 floats of each of 8 rows as 4 vectors of 8 (lane j of out[c] is rows[j][c]):
 // rows j and j + 4 share a register, then the 4 x 4 transpose in each 128-bit half.
@@ -430,12 +442,9 @@ inline void transpose_rows4(const float* const* rows, vfh out[4]) {
   transpose8x4(rows, r);
   for (int c = 0; c < 4; ++c) out[c] = reinterpret_cast<vfh>(r[c]);
 #elif defined(SHADE_SIMD_AVX2)
-  __m128 r0 = _mm_loadu_ps(rows[0]), r1 = _mm_loadu_ps(rows[1]), r2 = _mm_loadu_ps(rows[2]), r3 = _mm_loadu_ps(rows[3]);
-  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  out[0] = reinterpret_cast<vfh>(r0);
-  out[1] = reinterpret_cast<vfh>(r1);
-  out[2] = reinterpret_cast<vfh>(r2);
-  out[3] = reinterpret_cast<vfh>(r3);
+  __m128 r[4];
+  transpose4x4(rows, r);
+  for (int c = 0; c < 4; ++c) out[c] = reinterpret_cast<vfh>(r[c]);
 #else
   for (int c = 0; c < 4; ++c)
     for (int j = 0; j < kD; ++j) std::memcpy(reinterpret_cast<float*>(&out[c]) + j, rows[j] + c, sizeof(float));
@@ -464,12 +473,9 @@ inline void transpose_columns4(const float* const* rows, vf out[4]) {
   transpose8x4(rows, r);
   for (int c = 0; c < 4; ++c) out[c] = reinterpret_cast<vf>(r[c]);
 #elif defined(SHADE_SIMD_SSE2)
-  __m128 r0 = _mm_loadu_ps(rows[0]), r1 = _mm_loadu_ps(rows[1]), r2 = _mm_loadu_ps(rows[2]), r3 = _mm_loadu_ps(rows[3]);
-  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  out[0] = reinterpret_cast<vf>(r0);
-  out[1] = reinterpret_cast<vf>(r1);
-  out[2] = reinterpret_cast<vf>(r2);
-  out[3] = reinterpret_cast<vf>(r3);
+  __m128 r[4];
+  transpose4x4(rows, r);
+  for (int c = 0; c < 4; ++c) out[c] = reinterpret_cast<vf>(r[c]);
 #else
   for (int c = 0; c < 4; ++c)
     for (int j = 0; j < kLanes; ++j) std::memcpy(reinterpret_cast<float*>(&out[c]) + j, rows[j] + c, sizeof(float));
