@@ -76,6 +76,21 @@ void BM_BlendedSort(benchmark::State& state) {
 }
 BENCHMARK(BM_BlendedSort)->ArgsProduct({{256, 512}, {0, 1}})->Unit(benchmark::kMillisecond);
 
+// Renderer::index_range (what glDrawElements scans before it can draw) over the 3M indices of
+// a 1M-triangle sphere (bench/compare.sh's): range(0) = threads. The same indices every
+// iteration, so they come from the caches where they fit (12 MB).
+void BM_IndexRange(benchmark::State& state) {
+  const std::vector<std::uint32_t> indices = make_sphere(1, 1000, 501).indices;
+  auto renderer = Renderer::create({int(state.range(0))});
+  if (!renderer) {
+    state.SkipWithError(renderer.message().c_str());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(renderer->index_range(indices));
+  state.counters["indices"] = benchmark::Counter(double(indices.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_IndexRange)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
 // Vertex stage alone: range(0) = lights.
 void BM_VertexLighting(benchmark::State& state) {
   const Mesh mesh = make_sphere(1, 256, 128);

@@ -695,6 +695,11 @@ public:
   // first, then the blended ones back to front: Scene::sort_blended_primitives), finishes.
   [[nodiscard]] Status render(const Scene& scene, Framebuffer& target);
 
+  // The smallest and largest of `indices` ({0xffffffff, 0} when there are none), a long list
+  // scanned on the renderer's threads: what a caller whose vertex arrays carry no length needs
+  // to know which vertices a draw reads (OpenGL 1.1's glDrawElements).
+  std::pair<std::uint32_t, std::uint32_t> index_range(std::span<const std::uint32_t> indices);
+
   Backend backend() const;
   Isa isa() const;  // the kernels the tiled back end runs (Auto on the reference back end: none)
   int threads() const;

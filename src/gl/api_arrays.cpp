@@ -26,25 +26,6 @@ std::size_t type_size(GLenum type) {
   }
 }
 
-// The smallest and largest of `count` (> 0) indices: millions a frame in a large draw, on the
-// thread that calls GL before any of the drawing's parallel work. The loop vectorizes; on x86-64
-// it is compiled for AVX-512, AVX2 and the baseline and the loader picks the one this CPU runs
-// (unsigned minimum and maximum are single instructions from SSE4.1 on, emulated on SSE2).
-// Not under ThreadSanitizer: the loader runs the clones' resolver before TSan's runtime is up,
-// and the instrumented resolver crashes the program at start.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && !defined(__SANITIZE_THREAD__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
-#endif
-void uint_range(const GLuint* p, GLsizei count, GLuint& lo, GLuint& hi) {
-  GLuint l = ~GLuint(0), h = 0;
-  for (GLsizei k = 0; k < count; ++k) {
-    l = std::min(l, p[k]);
-    h = std::max(h, p[k]);
-  }
-  lo = l;
-  hi = h;
-}
-
 // Component k of element i as a float; `normalized` maps integers as colours and normals do.
 float read_component(const ClientArray& a, GLint i, int k, bool normalized) {
   const std::size_t size = type_size(a.type);
@@ -187,8 +168,7 @@ bool draw_direct(Context& c, GLenum mode, GLsizei count, GLint first, GLenum ind
     lo = ~std::uint64_t(0);
     hi = 0;
     if (index_type == GL_UNSIGNED_INT && reinterpret_cast<std::uintptr_t>(indices) % alignof(GLuint) == 0) {
-      GLuint l, h;
-      uint_range(static_cast<const GLuint*>(indices), count, l, h);
+      const auto [l, h] = c.renderer.index_range({static_cast<const std::uint32_t*>(indices), std::size_t(count)});
       lo = l;
       hi = h;
     } else {

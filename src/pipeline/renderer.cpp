@@ -3,6 +3,7 @@
 // binning of its primitives (assembly.hpp) into the frame (frame.hpp); finish() flushes the
 // frame: the tiles drawn on the worker pool (tile.hpp), or on the reference back end every
 // primitive in submission order on the calling thread, through raster/ and fragment/.
+#include "core/index_range.hpp"
 #include "core/thread_pool.hpp"
 #include "kernels/kernels.hpp"
 #include "pipeline/assembly.hpp"
@@ -26,6 +27,9 @@ namespace {
 constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
 // Draws with fewer triangles are binned on the calling thread.
 constexpr std::size_t kParallelSetupTriangles = 4096;
+// Indices per task of index_range(): lists shorter than two tasks' worth are scanned on the
+// calling thread (a task costs a few microseconds to hand out).
+constexpr std::size_t kIndexRangeTask = std::size_t(1) << 16;
 // Unclipped triangles touching at most this many tiles are set up in each tile they touch
 // (cheap, small, no setup in memory); larger ones once, at draw time.
 constexpr int kDeferredSetupTiles = 4;
@@ -183,6 +187,28 @@ Isa Renderer::isa() const {
   const std::string name = impl_->kernels->isa;
   return name == "avx512" ? Isa::Avx512 : name == "avx2" ? Isa::Avx2 : Isa::Baseline;
 }
+std::pair<std::uint32_t, std::uint32_t> Renderer::index_range(std::span<const std::uint32_t> indices) {
+  std::uint32_t lo, hi;
+  const std::size_t tasks = (indices.size() + kIndexRangeTask - 1) / kIndexRangeTask;
+  if (impl_->pool.size() == 1 || tasks < 2) {
+    uint_range(indices.data(), indices.size(), lo, hi);
+    return {lo, hi};
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> part(tasks);
+  impl_->pool.parallel_for(int(tasks), [&](int task, int) {
+    const std::size_t first = std::size_t(task) * kIndexRangeTask;
+    uint_range(indices.data() + first, std::min(kIndexRangeTask, indices.size() - first), part[std::size_t(task)].first,
+               part[std::size_t(task)].second);
+  });
+  lo = ~std::uint32_t(0);
+  hi = 0;
+  for (const auto& [l, h] : part) {
+    lo = std::min(lo, l);
+    hi = std::max(hi, h);
+  }
+  return {lo, hi};
+}
+
 int Renderer::threads() const { return impl_->pool.size(); }
 const RenderStats& Renderer::stats() const { return impl_->stats; }
 void Renderer::reset_stats() { impl_->stats = {}; }

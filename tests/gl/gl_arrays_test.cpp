@@ -284,6 +284,30 @@ TEST_F(GlArrays, SparseIndicesAndIndicesAwayFromZero) {
   EXPECT_EQ(elements_frame(GL_TRIANGLES, shifted, GL_UNSIGNED_INT), want);
 }
 
+TEST_F(GlArrays, ALongElementListDrawsWhatItsVertexRangeHolds) {
+  // Hundreds of thousands of elements: their range is found on the renderer's threads, in
+  // parts. The grid is in the array twice, far apart; every element but the last triangle's
+  // uses the upper copy, so the smallest index is in the list's last part.
+  const GLuint low = 1000, high = 150000;
+  std::vector<float> big(4 * 200000, 0.0f), normals(3 * 200000, 0.0f);
+  for (GLuint base : {low, high})
+    for (int k = 0; k < Grid::kCount; ++k) {
+      for (int i = 0; i < 4; ++i) big[4 * (base + GLuint(k)) + GLuint(i)] = grid_.position[k][i];
+      for (int i = 0; i < 3; ++i) normals[3 * (base + GLuint(k)) + GLuint(i)] = grid_.normal[k][i];
+    }
+  glVertexPointer(4, GL_FLOAT, 0, big.data());
+  glNormalPointer(GL_FLOAT, 0, normals.data());
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  const std::vector<GLuint> e = elements_for(GL_TRIANGLES);
+  const std::vector<std::uint8_t> want = immediate(GL_TRIANGLES, e, true, false);
+  std::vector<GLuint> many;
+  while (many.size() < 300000)
+    for (GLuint k : e) many.push_back(k + high);
+  for (std::size_t i = many.size() - 3; i < many.size(); ++i) many[i] -= high - low;
+  EXPECT_EQ(elements_frame(GL_TRIANGLES, many, GL_UNSIGNED_INT), want);
+}
+
 TEST_F(GlArrays, PolygonModeAndDisplayListsStillMatch) {
   glVertexPointer(4, GL_FLOAT, 0, grid_.position);
   glNormalPointer(GL_FLOAT, 0, grid_.normal);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -262,3 +263,34 @@ TEST(Renderer, AClearAloneIsWrittenByFinish) {
 }
 
 }  // namespace
+
+// index_range: the smallest and largest index, whatever the thread count and wherever they lie
+// (the first or the last element, a task boundary, the short last task); none gives {~0u, 0}.
+TEST(Renderer, IndexRangeFindsTheSmallestAndLargestIndexOnAnyThreadCount) {
+  std::vector<std::uint32_t> random(300007);
+  std::uint32_t state = 12345;
+  for (std::uint32_t& i : random) {
+    state = state * 1664525u + 1013904223u;
+    i = 1000 + (state >> 8) % 5000000;
+  }
+  struct Case {
+    std::size_t size, low_at, high_at;
+  };
+  const std::size_t task = std::size_t(1) << 16;
+  const Case cases[] = {{1, 0, 0},          {task - 1, 3, task - 2},   {task, task - 1, 0},
+                        {task + 1, task, 7}, {2 * task, task, task - 1}, {2 * task + 5, 2 * task + 4, 2 * task},
+                        {random.size(), 0, random.size() - 1},           {random.size(), 123456, 250000}};
+  for (int threads : {1, 2, 3, 7}) {
+    auto r = Renderer::create({threads});
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->index_range({}), (std::pair<std::uint32_t, std::uint32_t>{0xffffffffu, 0u}));
+    for (const Case& c : cases) {
+      std::vector<std::uint32_t> v(random.begin(), random.begin() + std::ptrdiff_t(c.size));
+      v[c.low_at] = 17;
+      v[c.high_at] = c.low_at == c.high_at ? 17 : 0xfffffff0u;
+      const auto want = std::minmax_element(v.begin(), v.end());
+      EXPECT_EQ(r->index_range(v), std::make_pair(*want.first, *want.second))
+          << threads << " threads, " << c.size << " indices";
+    }
+  }
+}
