@@ -320,7 +320,10 @@ struct KernelDraw {
 // setup_triangle() would reject.
 using SetupTrianglesFn = int (*)(const KernelDraw& draw, const std::uint32_t* indices, std::size_t index_stride,
                                  int count, FrameArena& arena, const KernelTriangle** out);
-constexpr int kSetupBatch = 8;  // triangles a tile hands to setup_triangles at once
+// Triangles a tile hands to setup_triangles or draw_triangles at once (32: 0.3-1.3 % fewer
+// instructions a frame than 8, each call's prologue and index copy paid less often; 64 ran the
+// 1M-triangle sphere slower, its prefetches reaching too far ahead: docs/performance.md).
+constexpr int kSetupBatch = 32;
 
 struct KernelTarget {
   std::uint8_t* color;          // RGBA8 row at window y = 0
