@@ -28,7 +28,7 @@ constexpr std::size_t kArenaFlushBytes = std::size_t(512) << 20;
 // Draws with fewer triangles are binned on the calling thread.
 constexpr std::size_t kParallelSetupTriangles = 4096;
 // Indices per task of index_range(): lists shorter than two tasks' worth are scanned on the
-// calling thread (a task costs a few microseconds to hand out).
+// calling thread, where starting a parallel loop would cost more than it saves.
 constexpr std::size_t kIndexRangeTask = std::size_t(1) << 16;
 // Unclipped triangles touching at most this many tiles are set up in each tile they touch
 // (cheap, small, no setup in memory); larger ones once, at draw time.

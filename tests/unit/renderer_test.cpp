@@ -262,8 +262,6 @@ TEST(Renderer, AClearAloneIsWrittenByFinish) {
     }
 }
 
-}  // namespace
-
 // index_range: the smallest and largest index, whatever the thread count and wherever they lie
 // (the first or the last element, a task boundary, the short last task); none gives {~0u, 0}.
 TEST(Renderer, IndexRangeFindsTheSmallestAndLargestIndexOnAnyThreadCount) {
@@ -294,3 +292,5 @@ TEST(Renderer, IndexRangeFindsTheSmallestAndLargestIndexOnAnyThreadCount) {
     }
   }
 }
+
+}  // namespace
