@@ -190,7 +190,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
 GLAPI void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha) {
   dispatch([=](Context& c) {
     if (!outside_begin_end(c, "glClearAccum")) return;
-    auto clamp = [](float v) { return std::isnan(v) ? 0.0f : std::clamp(v, -1.0f, 1.0f); };
+    auto clamp = [](float v) { return clamp_number(v, -1.0f, 1.0f); };
     c.accum_clear = {clamp(red), clamp(green), clamp(blue), clamp(alpha)};
   });
 }
