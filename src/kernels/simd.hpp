@@ -102,6 +102,32 @@ inline vi gather_i(const std::int32_t* base, vi idx) {
 #endif
 }
 inline void store_i(std::int32_t* p, vi v) { std::memcpy(p, &v, sizeof v); }
+// base[idx[i]] and base[idx[i] + 1] for every lane, neighbours in memory: with AVX2 one 64-bit
+// load per lane, which on Zen 3 beats two 8-lane gathers (docs/performance.md); elsewhere two
+// gathers (kPairLoads false: callers need not look for pairs).
+#if defined(SHADE_SIMD_AVX2) && !defined(SHADE_SIMD_AVX512)
+constexpr bool kPairLoads = true;
+#else
+constexpr bool kPairLoads = false;
+#endif
+inline void gather_pairs_i(const std::int32_t* base, vi idx, vi& first, vi& second) {
+#if defined(SHADE_SIMD_AVX2) && !defined(SHADE_SIMD_AVX512)
+  alignas(32) std::int32_t at[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(at), reinterpret_cast<__m256i>(idx));
+  // Lanes a and b's pairs: (first a, second a, first b, second b).
+  const auto two = [&](int a, int b) {
+    const __m128d lo = _mm_castsi128_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(base + at[a])));
+    return _mm_castpd_ps(_mm_loadh_pd(lo, reinterpret_cast<const double*>(base + at[b])));
+  };
+  const __m256 l0145 = _mm256_insertf128_ps(_mm256_castps128_ps256(two(0, 1)), two(4, 5), 1);
+  const __m256 l2367 = _mm256_insertf128_ps(_mm256_castps128_ps256(two(2, 3)), two(6, 7), 1);
+  first = reinterpret_cast<vi>(_mm256_shuffle_ps(l0145, l2367, 0x88));
+  second = reinterpret_cast<vi>(_mm256_shuffle_ps(l0145, l2367, 0xdd));
+#else
+  first = gather_i(base, idx);
+  second = gather_i(base, idx + 1);
+#endif
+}
 // table[idx[i]] for every lane from a table of 16 (0 <= idx < 16): register permutes where the
 // ISA has them (cheaper than a gather's memory accesses).
 inline vi lookup16(const std::int32_t* table, vi idx) {

@@ -78,10 +78,9 @@ inline LevelLanes level_lanes(const KernelTexture& t, vi level) {
   return {lookup16(t.width, level), lookup16(t.height, level), lookup16(t.origin, level), lookup16(t.row, level)};
 }
 
-// The texels at `index` in the texel array as floats in [0, 1]; the border colour outside
+// The texels `packed` as floats in [0, 1]; the border colour outside
 // (`inside` false) where CLAMP may reach a border the image lacks.
-inline void texel(const KernelTexture& t, vi index, vi inside, bool may_border, vf out[4]) {
-  const vi packed = gather_i(reinterpret_cast<const std::int32_t*>(t.texels), index);
+inline void texel(const KernelTexture& t, vi packed, vi inside, bool may_border, vf out[4]) {
   for (int c = 0; c < 4; ++c) {
     const vf v = to_float((packed >> (8 * c)) & 0xff) * (1.0f / 255.0f);
     out[c] = may_border ? select(inside, v, splat(t.border_color[c])) : v;
@@ -120,15 +119,30 @@ __attribute__((always_inline)) inline void filter_level(const KernelTexture& t, 
     r0 += wrap_index<WT>(j0, lv.height, in_t0) * lv.row;
     r1 += wrap_index<WT>(j0 + 1, lv.height, in_t1) * lv.row;
   }
+  // The four texels, as pairs of neighbours in a row where no lane's pair wraps.
+  const std::int32_t* texels = reinterpret_cast<const std::int32_t*>(t.texels);
+  vi p00, p10, p01, p11;
+  const bool pairs = kPairLoads && bits(c1 == c0 + 1) == (1u << kLanes) - 1u;
+  if (pairs) {
+    gather_pairs_i(texels, r0 + c0, p00, p10);
+    if constexpr (two) gather_pairs_i(texels, r1 + c0, p01, p11);
+  } else {
+    p00 = gather_i(texels, r0 + c0);
+    p10 = gather_i(texels, r0 + c1);
+    if constexpr (two) {
+      p01 = gather_i(texels, r1 + c0);
+      p11 = gather_i(texels, r1 + c1);
+    }
+  }
   vf t00[4], t10[4];
-  texel(t, r0 + c0, in_s0 & in_t0, may_border, t00);
-  texel(t, r0 + c1, in_s1 & in_t0, may_border, t10);
+  texel(t, p00, in_s0 & in_t0, may_border, t00);
+  texel(t, p10, in_s1 & in_t0, may_border, t10);
   if constexpr (!two) {
     for (int c = 0; c < 4; ++c) out[c] = (1.0f - a) * t00[c] + a * t10[c];
   } else {
     vf t01[4], t11[4];
-    texel(t, r1 + c0, in_s0 & in_t1, may_border, t01);
-    texel(t, r1 + c1, in_s1 & in_t1, may_border, t11);
+    texel(t, p01, in_s0 & in_t1, may_border, t01);
+    texel(t, p11, in_s1 & in_t1, may_border, t11);
     for (int c = 0; c < 4; ++c)
       out[c] = (1.0f - a) * (1.0f - b) * t00[c] + a * (1.0f - b) * t10[c] + (1.0f - a) * b * t01[c] + a * b * t11[c];
   }
