@@ -318,9 +318,13 @@ private:
   }
 
   // The first `count` lanes of `packed` to their pixels (xs[i], ys[i]) under the colour mask
-  // (all channels on, the common case: stored without reading the old pixel).
+  // (all channels on, the common case: stored without reading the old pixel; a whole vector of
+  // one row's neighbours in one store). A batch's pixels are in row order, x rising within a
+  // row, so lanes whose first and last pixels are kLanes - 1 apart in one row are neighbours.
   void write_pixels(vi packed, const std::int32_t* xs, const std::int32_t* ys, int count, std::uint32_t mask) {
     if (mask == 0xffffffffu) {
+      if (count == kLanes && ys[0] == ys[kLanes - 1] && xs[kLanes - 1] - xs[0] == kLanes - 1)
+        return store_i(reinterpret_cast<std::int32_t*>(target_.color + target_.color_stride * ys[0] + 4 * xs[0]), packed);
       for (int i = 0; i < count; ++i) {
         const std::uint32_t value = std::uint32_t(packed[i]);
         std::memcpy(target_.color + target_.color_stride * ys[i] + 4 * xs[i], &value, 4);
