@@ -254,7 +254,7 @@ inline vi textured_block(Tri& t, const KernelTexture& tx, bool flat, vf fx, vf f
 // The lanes' colour after steps 1-3 (fragment/fragment.hpp's shaded_color()): flat, Gouraud or
 // Phong lit here, or flat or Gouraud textured (not Phong: such draws take the scalar path, see
 // draw_state.cpp), then fog.
-template <class Tri> inline void lane_colors(Tri& t, const KernelFragment& f, vf fx, vf fy, vi px, vi py, vf* c) {
+template <class Tri> __attribute__((always_inline)) inline void lane_colors(Tri& t, const KernelFragment& f, vf fx, vf fy, vi px, vi py, vf* c) {
   if (f.texture) {
     const Bary here = textured_colors(t, *f.texture, f.mode == kRasterFlat, fx, fy, px, py, c);
     if (f.fog != kFogOff) fragment_ops::apply_fog(f, attribute_at(t, here, f.fog_attribute), c);
