@@ -88,7 +88,8 @@ public:
         while (end < tile_.width && row[end] == w) ++end;
         add_run(*triangles_[w - 1], tile_.x + x, tile_.x + end, tile_.y + y);
         x = end;
-        if (!lit_) x = add_unlit_pixels(row, x, y);
+        if (!lit_) x = add_pixels<false>(row, x, y);
+        else if (gathered_) x = add_pixels<true>(row, x, y);
       }
     }
     flush();
@@ -111,13 +112,18 @@ private:
       per_pixel_material_ = lit_ && (p.per_pixel_material || p.color_material[back ? 1 : 0]);
       fog_ = t.draw->fragment.fog != kFogOff ? t.draw->fragment.fog_attribute : -1;
       texture_ = t.draw->fragment.texture;
+      // Phong with only the eye position and normal (and the fog varying) to interpolate. (Every
+      // triangle of a draw has the same attributes: setup.cpp's prepare_attributes() gives both
+      // faces of a pixel-lit draw lists of the same length.)
+      gathered_ = lit_ && !per_pixel_material_ && !texture_ && t.attribute_count == (fog_ >= 0 ? 7 : 6);
     }
   }
 
   // Pixels [x0, x1) of row y.
   void add_run(const KernelTriangle& t, int x0, int x1, int y) {
     begin(t, kLanes);
-    if (!lit_) return add_unlit_run(t, x0, x1, y);
+    if (!lit_) return add_pixel_run(t, x0, x1, y);
+    if (gathered_) return add_pixel_run(t, x0, x1, y);
     // Eye position and normal, and the texture coordinates or the fog varying after them.
     const bool plain = texture_ ? texture_->texcoord == 6 && t.attribute_count == 10 : t.attribute_count == (fog_ >= 0 ? 7 : 6);
     if (per_pixel_material_ || !plain) {
@@ -153,10 +159,11 @@ private:
     }
   }
 
-  // A textured flat or Gouraud triangle's pixels [x0, x1) of row y, each with its winner: in a
-  // dense mesh a winner's runs are a few pixels long, so flush_unlit() interpolates a vector of
-  // pixels of different triangles at a time.
-  void add_unlit_run(const KernelTriangle& t, int x0, int x1, int y) {
+  // A textured flat or Gouraud triangle's pixels [x0, x1) of row y, or a gathered Phong batch's,
+  // each with its winner: in a dense mesh a winner's runs are a few pixels long, so
+  // flush_unlit() and interpolate_gathered() interpolate a vector of pixels of different
+  // triangles at a time.
+  void add_pixel_run(const KernelTriangle& t, int x0, int x1, int y) {
     for (int x = x0; x < x1; ++x) {
       begin(t, 1);
       s_.triangle[n_] = &t;
@@ -167,10 +174,11 @@ private:
   }
 
   // The pixels from x on of tile row y whose winners are of the textured flat or Gouraud batch's
-  // draw, while the batch has room (whatever triangle each is of: no runs needed); returns the
-  // first pixel left.
-  int add_unlit_pixels(const std::int32_t* row, int x, int y) {
+  // draw (Lit: of the gathered Phong batch's draw and face), while the batch has room (whatever
+  // triangle each is of: no runs needed); returns the first pixel left.
+  template <bool Lit> int add_pixels(const std::int32_t* row, int x, int y) {
     const KernelDraw* draw = draw_;
+    const bool two_sided = Lit && draw->phong.two_sided;
     const std::int32_t px = tile_.x, py = tile_.y + y;
     int n = n_;
     for (; x < tile_.width && n < kBatch; ++x) {
@@ -178,6 +186,7 @@ private:
       if (w == 0) break;
       const KernelTriangle* t = triangles_[w - 1];
       if (t->draw != draw) break;
+      if (Lit && two_sided && (t->back_face != 0) != back_) break;
       s_.triangle[n] = t;
       s_.pixel_x[n] = px + x;
       s_.pixel_y[n] = py;
@@ -243,6 +252,64 @@ private:
     light_points(d.phong.lighting, surf, n_, out);
   }
 
+  // The batch's pixels [k, k + count) (count <= kLanes) as lanes: their triangles (the padding
+  // lanes the first pixel's again), pixels and the triangles' origins, and groups of 4 floats of
+  // the triangles' records as vectors (transposed, four floats at a time).
+  struct Lanes {
+    Lanes(const KernelResolveScratch& s, int k, int count) {
+      for (int i = 0; i < kLanes; ++i) tri[i] = s.triangle[k + (i < count ? i : 0)];
+      vf origin[4];
+      columns([](const KernelTriangle& t) { return reinterpret_cast<const float*>(&t.x0); }, 0, origin);
+      x0 = reinterpret_cast<vi>(origin[0]);
+      y0 = reinterpret_cast<vi>(origin[1]);
+      const vi first = lane_index_i() < count;
+      px = select_i(first, load_i(&s.pixel_x[k]), splat_i(s.pixel_x[k]));
+      py = select_i(first, load_i(&s.pixel_y[k]), splat_i(s.pixel_y[k]));
+    }
+    // Groups of 4 floats from `offset` floats into each lane's record at `base`.
+    template <class Base> void columns(Base base, int offset, vf* out) const {
+      const float* rows[kLanes];
+      for (int i = 0; i < kLanes; ++i) rows[i] = base(*tri[i]) + offset;
+      transpose_columns4(rows, out);
+    }
+    // The planes and flat colours (16 floats from inv_w on), and the attributes.
+    static const float* record(const KernelTriangle& t) { return &t.inv_w.c; }
+    static const float* attributes(const KernelTriangle& t) { return t.attributes; }
+
+    const KernelTriangle* tri[kLanes];
+    vi x0, y0, px, py;
+  };
+  // weights() with the lanes' planes inv_w, bw1 and bw2 (pl[0..8]).
+  static void lane_weights(const vf* pl, vf fx, vf fy, vf& b1, vf& b2) {
+    const vf r = 1.0f / (pl[0] + pl[1] * fx + pl[2] * fy);
+    b1 = (pl[3] + pl[4] * fx + pl[5] * fy) * r;
+    b2 = (pl[6] + pl[7] * fx + pl[8] * fy) * r;
+  }
+  // attribute() with the lanes' values at vertex 0 and differences a[0..2].
+  static vf interpolate(const vf* a, vf b1, vf b2) { return a[0] + b1 * a[1] + b2 * a[2]; }
+
+  // The gathered Phong batch's eye positions and normals (and fog varyings), a vector of pixels
+  // of different triangles at a time, in the arithmetic of add_run()'s runs.
+  void interpolate_gathered() {
+    for (int k = 0; k < n_; k += kLanes) {
+      const Lanes l(s_, k, n_ - k < kLanes ? n_ - k : kLanes);
+      vf pl[12], at[20];
+      for (int g = 0; g < 3; ++g) l.columns(Lanes::record, 4 * g, pl + 4 * g);
+      for (int g = 0; g < 5; ++g) l.columns(Lanes::attributes, 4 * g, at + 4 * g);  // eye position, normal
+      vf b1, b2;
+      lane_weights(pl, to_float(l.px - l.x0), to_float(l.py - l.y0), b1, b2);
+      for (int c = 0; c < 3; ++c) {
+        store(&s_.position[c][k], interpolate(at + 3 * c, b1, b2));
+        store(&s_.normal[c][k], interpolate(at + 3 * (3 + c), b1, b2));
+      }
+      if (fog_ >= 0) {
+        vf fg[4];
+        l.columns(Lanes::attributes, 3 * fog_, fg);
+        store(&s_.fog[k], interpolate(fg, b1, b2));
+      }
+    }
+  }
+
   // The textured flat or Gouraud batch: each vector's lanes take their triangles' planes and
   // attributes (transposed from the triangles' records, four floats at a time), then the colours
   // (flat, or interpolated as fragment/inputs.cpp's gouraud_inputs()), the texture coordinates
@@ -257,39 +324,20 @@ private:
     const std::uint32_t mask = d.fragment.color_mask;
     for (int k = 0; k < n_; k += kLanes) {
       const int count = n_ - k < kLanes ? n_ - k : kLanes;
-      const KernelTriangle* tri[kLanes];
-      for (int i = 0; i < kLanes; ++i) tri[i] = s_.triangle[k + (i < count ? i : 0)];  // padding: the first pixel again
-      const float* rows[kLanes];
-      // Groups of 4 floats from `offset` floats into each lane's record at `base`.
-      const auto columns = [&](auto base, int offset, vf* out) {
-        for (int i = 0; i < kLanes; ++i) rows[i] = base(*tri[i]) + offset;
-        transpose_columns4(rows, out);
-      };
-      const auto record = [](const KernelTriangle& t) { return &t.inv_w.c; };
-      const auto attributes = [](const KernelTriangle& t) { return t.attributes; };
+      Lanes l(s_, k, count);
       // The planes inv_w, bw1, bw2, then (flat) the flat colour and secondary colour.
       vf pl[16];
-      for (int g = 0; g < (flat ? 4 : 3); ++g) columns(record, 4 * g, pl + 4 * g);
-      vf origin[4];
-      columns([](const KernelTriangle& t) { return reinterpret_cast<const float*>(&t.x0); }, 0, origin);
-      const vi x0 = reinterpret_cast<vi>(origin[0]), y0 = reinterpret_cast<vi>(origin[1]);
+      for (int g = 0; g < (flat ? 4 : 3); ++g) l.columns(Lanes::record, 4 * g, pl + 4 * g);
       // Each attribute's value at vertex 0 and differences: 3 floats.
       vf rgba[12], second[12], st[12], fg[4];
       if (!flat)
-        for (int g = 0; g < 3; ++g) columns(attributes, 4 * g, rgba + 4 * g);
+        for (int g = 0; g < 3; ++g) l.columns(Lanes::attributes, 4 * g, rgba + 4 * g);
       if (!flat && sec >= 0)
-        for (int g = 0; g < 3; ++g) columns(attributes, 3 * sec + 4 * g, second + 4 * g);
-      for (int g = 0; g < 3; ++g) columns(attributes, 3 * tc + 4 * g, st + 4 * g);  // s, t, r, q
-      if (fog >= 0) columns(attributes, 3 * fog, fg);
-      const vi first = lane_index_i() < count;
-      const vi px = select_i(first, load_i(&s_.pixel_x[k]), splat_i(s_.pixel_x[k]));
-      const vi py = select_i(first, load_i(&s_.pixel_y[k]), splat_i(s_.pixel_y[k]));
-      const auto weights_at = [&](vf fx, vf fy, vf& b1, vf& b2) {
-        const vf r = 1.0f / (pl[0] + pl[1] * fx + pl[2] * fy);
-        b1 = (pl[3] + pl[4] * fx + pl[5] * fy) * r;
-        b2 = (pl[6] + pl[7] * fx + pl[8] * fy) * r;
-      };
-      const auto interpolate = [](const vf* a, vf b1, vf b2) { return a[0] + b1 * a[1] + b2 * a[2]; };
+        for (int g = 0; g < 3; ++g) l.columns(Lanes::attributes, 3 * sec + 4 * g, second + 4 * g);
+      for (int g = 0; g < 3; ++g) l.columns(Lanes::attributes, 3 * tc + 4 * g, st + 4 * g);  // s, t, r, q
+      if (fog >= 0) l.columns(Lanes::attributes, 3 * fog, fg);
+      const vi px = l.px, py = l.py, x0 = l.x0, y0 = l.y0;
+      const auto weights_at = [&](vf fx, vf fy, vf& b1, vf& b2) { lane_weights(pl, fx, fy, b1, b2); };
       vf b1, b2;
       weights_at(to_float(px - x0), to_float(py - y0), b1, b2);
       vf c[4], secondary[3];
@@ -343,6 +391,7 @@ private:
   void flush() {
     if (n_ == 0) return;
     if (!lit_) return flush_unlit();
+    if (gathered_) interpolate_gathered();
     const KernelDraw& d = *draw_;
     const int n = n_;
     for (int k = n; k < padded(n); ++k) {
@@ -380,6 +429,7 @@ private:
   bool back_ = false;
   bool lit_ = false;  // the batch's draw is Phong
   bool per_pixel_material_ = false;
+  bool gathered_ = false;  // the batch's pixels are (triangle, x, y), interpolated in flush()
   int fog_ = -1;  // the batch's draw's fog attribute, or -1 without fog
   const KernelTexture* texture_ = nullptr;
   int n_ = 0;
