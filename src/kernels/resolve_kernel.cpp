@@ -112,10 +112,11 @@ private:
       per_pixel_material_ = lit_ && (p.per_pixel_material || p.color_material[back ? 1 : 0]);
       fog_ = t.draw->fragment.fog != kFogOff ? t.draw->fragment.fog_attribute : -1;
       texture_ = t.draw->fragment.texture;
-      // Phong with only the eye position and normal (and the fog varying) to interpolate. (Every
-      // triangle of a draw has the same attributes: setup.cpp's prepare_attributes() gives both
-      // faces of a pixel-lit draw lists of the same length.)
-      gathered_ = lit_ && !per_pixel_material_ && !texture_ && t.attribute_count == (fog_ >= 0 ? 7 : 6);
+      // Phong with only the eye position and normal (then the texture coordinates, then the fog
+      // varying) to interpolate. (Every triangle of a draw has the same attributes: setup.cpp's
+      // prepare_attributes() gives both faces of a pixel-lit draw lists of the same length.)
+      const int plain = (texture_ ? 10 : 6) + (fog_ >= 0 ? 1 : 0);
+      gathered_ = lit_ && !per_pixel_material_ && (!texture_ || texture_->texcoord == 6) && t.attribute_count == plain;
     }
   }
 
@@ -280,16 +281,36 @@ private:
     vi x0, y0, px, py;
   };
   // weights() with the lanes' planes inv_w, bw1 and bw2 (pl[0..8]).
-  static void lane_weights(const vf* pl, vf fx, vf fy, vf& b1, vf& b2) {
+  __attribute__((always_inline)) static void lane_weights(const vf* pl, vf fx, vf fy, vf& b1, vf& b2) {
     const vf r = 1.0f / (pl[0] + pl[1] * fx + pl[2] * fy);
     b1 = (pl[3] + pl[4] * fx + pl[5] * fy) * r;
     b2 = (pl[6] + pl[7] * fx + pl[8] * fy) * r;
   }
   // attribute() with the lanes' values at vertex 0 and differences a[0..2].
   static vf interpolate(const vf* a, vf b1, vf b2) { return a[0] + b1 * a[1] + b2 * a[2]; }
+  // The lanes' projected texture coordinates at weights (b1, b2) and their quads' level of
+  // detail (quad_lambda()'s arithmetic), from the planes pl and s, t, r, q's values st.
+  __attribute__((always_inline)) static void lane_texcoords(const Lanes& l, const KernelTexture& tx, const vf* pl, const vf* st, vf b1, vf b2, vf& ps,
+                             vf& pt, vf& lam) {
+    const vf inv_q = 1.0f / interpolate(st + 9, b1, b2);
+    ps = interpolate(st, b1, b2) * inv_q;
+    pt = interpolate(st + 3, b1, b2) * inv_q;
+    // The quad's first pixel and its right and upper neighbours.
+    const vf qfx = to_float((l.px & ~1) - l.x0), qfy = to_float((l.py & ~1) - l.y0);
+    vf qs[3], qt[3];
+    for (int q = 0; q < 3; ++q) {
+      vf w1, w2;
+      lane_weights(pl, q == 1 ? qfx + 1.0f : qfx, q == 2 ? qfy + 1.0f : qfy, w1, w2);
+      const vf qinv = 1.0f / interpolate(st + 9, w1, w2);
+      qs[q] = interpolate(st, w1, w2) * qinv;
+      qt[q] = interpolate(st + 3, w1, w2) * qinv;
+    }
+    lam = texture_ops::lambda(tx, qs[0], qt[0], qs[1], qt[1], qs[2], qt[2]);
+  }
 
-  // The gathered Phong batch's eye positions and normals (and fog varyings), a vector of pixels
-  // of different triangles at a time, in the arithmetic of add_run()'s runs.
+  // The gathered Phong batch's eye positions and normals (and the texture coordinates with their
+  // level of detail, the fog varyings), a vector of pixels of different triangles at a time, in
+  // the arithmetic of add_run()'s runs.
   void interpolate_gathered() {
     for (int k = 0; k < n_; k += kLanes) {
       const Lanes l(s_, k, n_ - k < kLanes ? n_ - k : kLanes);
@@ -301,6 +322,14 @@ private:
       for (int c = 0; c < 3; ++c) {
         store(&s_.position[c][k], interpolate(at + 3 * c, b1, b2));
         store(&s_.normal[c][k], interpolate(at + 3 * (3 + c), b1, b2));
+      }
+      if (texture_) {
+        vf st[12], ps, pt, lam;
+        for (int g = 0; g < 3; ++g) l.columns(Lanes::attributes, 18 + 4 * g, st + 4 * g);  // s, t, r, q
+        lane_texcoords(l, *texture_, pl, st, b1, b2, ps, pt, lam);
+        store(&s_.texcoord[0][k], ps);
+        store(&s_.texcoord[1][k], pt);
+        store(&s_.texcoord[2][k], lam);
       }
       if (fog_ >= 0) {
         vf fg[4];
@@ -336,27 +365,14 @@ private:
         for (int g = 0; g < 3; ++g) l.columns(Lanes::attributes, 3 * sec + 4 * g, second + 4 * g);
       for (int g = 0; g < 3; ++g) l.columns(Lanes::attributes, 3 * tc + 4 * g, st + 4 * g);  // s, t, r, q
       if (fog >= 0) l.columns(Lanes::attributes, 3 * fog, fg);
-      const vi px = l.px, py = l.py, x0 = l.x0, y0 = l.y0;
-      const auto weights_at = [&](vf fx, vf fy, vf& b1, vf& b2) { lane_weights(pl, fx, fy, b1, b2); };
       vf b1, b2;
-      weights_at(to_float(px - x0), to_float(py - y0), b1, b2);
+      lane_weights(pl, to_float(l.px - l.x0), to_float(l.py - l.y0), b1, b2);
       vf c[4], secondary[3];
       for (int q = 0; q < 4; ++q) c[q] = flat ? pl[9 + q] : interpolate(rgba + 3 * q, b1, b2);
       for (int q = 0; q < 3; ++q)
         secondary[q] = flat ? pl[13 + q] : sec < 0 ? splat(0.0f) : interpolate(second + 3 * q, b1, b2);
-      const vf inv_q = 1.0f / interpolate(st + 9, b1, b2);
-      const vf ps = interpolate(st, b1, b2) * inv_q, pt = interpolate(st + 3, b1, b2) * inv_q;
-      // The quad's first pixel and its right and upper neighbours.
-      const vf qfx = to_float((px & ~1) - x0), qfy = to_float((py & ~1) - y0);
-      vf qs[3], qt[3];
-      for (int q = 0; q < 3; ++q) {
-        vf w1, w2;
-        weights_at(q == 1 ? qfx + 1.0f : qfx, q == 2 ? qfy + 1.0f : qfy, w1, w2);
-        const vf qinv = 1.0f / interpolate(st + 9, w1, w2);
-        qs[q] = interpolate(st, w1, w2) * qinv;
-        qt[q] = interpolate(st + 3, w1, w2) * qinv;
-      }
-      const vf lam = texture_ops::lambda(tx, qs[0], qt[0], qs[1], qt[1], qs[2], qt[2]);
+      vf ps, pt, lam;
+      lane_texcoords(l, tx, pl, st, b1, b2, ps, pt, lam);
       texture_ops::textured_projected(tx, c, secondary, ps, pt, lam);
       if (fog >= 0) fragment_ops::apply_fog(d.fragment, interpolate(fg, b1, b2), c);  // after the colour sum
       const vi packed = pack_rgba8(c[0], c[1], c[2], c[3]);
