@@ -165,12 +165,16 @@ private:
   // flush_unlit() and interpolate_gathered() interpolate a vector of pixels of different
   // triangles at a time.
   void add_pixel_run(const KernelTriangle& t, int x0, int x1, int y) {
-    for (int x = x0; x < x1; ++x) {
-      begin(t, 1);
-      s_.triangle[n_] = &t;
-      s_.pixel_x[n_] = x;
-      s_.pixel_y[n_] = y;
-      ++n_;
+    for (int x = x0; x < x1;) {
+      begin(t, 1);  // (again only where the batch is full)
+      int n = n_;
+      const int end = x1 - x < kBatch - n ? x1 : x + (kBatch - n);
+      for (; x < end; ++x, ++n) {
+        s_.triangle[n] = &t;
+        s_.pixel_x[n] = x;
+        s_.pixel_y[n] = y;
+      }
+      n_ = n;
     }
   }
 
