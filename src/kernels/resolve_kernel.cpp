@@ -1,16 +1,17 @@
 // resolve_deferred: the second half of deferred Phong shading (fragment/deferred.hpp), compiled
-// once per instruction set. Each tile pixel whose winner id is not 0 is lit once: runs of one
-// winner along a row have their eye position and normal interpolated a vector at a time (the
-// arithmetic of fragment/inputs.hpp's perspective_weights() and interpolate(), lane by lane in
-// the same order, so the values are the scalar path's to the bit), pixels with a material of
-// their own (per-vertex materials, colour material) one at a time; batches of pixels of one
-// draw and face go through light_points, and the colours are written under the draw's colour
-// mask. Textured draws also interpolate each pixel's texture coordinates and its quad's level of
-// detail, split the lit colour into primary and secondary, and texture the batch a vector at a
-// time (texture_ops.hpp); textured flat and Gouraud draws are deferred too, their colours taken
-// (flat) or interpolated instead of lit. Draws with fog interpolate the fog varying too and fog
-// the colour last (GL's order: texturing, the colour sum, fog). The tests hold it to
-// resolve_deferred_reference().
+// once per instruction set. Each tile pixel whose winner id is not 0 is lit once: a batch's
+// pixels are gathered with their winners (row by row, whatever triangle each is of) and their
+// eye positions and normals interpolated a vector of pixels at a time from the triangles'
+// records (the arithmetic of fragment/inputs.hpp's perspective_weights() and interpolate(), lane
+// by lane in the same order, so the values are the scalar path's to the bit); pixels with a
+// material of their own (per-vertex materials, colour material) are interpolated one at a time.
+// Batches of pixels of one draw and face go through light_points, and the colours are written
+// under the draw's colour mask. Textured draws also interpolate each pixel's texture coordinates
+// and its quad's level of detail, split the lit colour into primary and secondary, and texture
+// the batch a vector at a time (texture_ops.hpp); textured flat and Gouraud draws are deferred
+// too, their colours taken (flat) or interpolated instead of lit. Draws with fog interpolate the
+// fog varying too and fog the colour last (GL's order: texturing, the colour sum, fog). The
+// tests hold it to resolve_deferred_reference().
 #include "kernels/color_material.hpp"
 #include "kernels/kernels.hpp"
 #include "kernels/simd.hpp"
