@@ -123,42 +123,11 @@ private:
 
   // Pixels [x0, x1) of row y.
   void add_run(const KernelTriangle& t, int x0, int x1, int y) {
-    begin(t, kLanes);
-    if (!lit_) return add_pixel_run(t, x0, x1, y);
-    if (gathered_) return add_pixel_run(t, x0, x1, y);
-    // Eye position and normal, and the texture coordinates or the fog varying after them.
-    const bool plain = texture_ ? texture_->texcoord == 6 && t.attribute_count == 10 : t.attribute_count == (fog_ >= 0 ? 7 : 6);
-    if (per_pixel_material_ || !plain) {
-      for (int x = x0; x < x1; ++x) add(t, x, y);
-      return;
-    }
-    const float* a = t.attributes;
-    const float fy = float(y - t.y0);
-    for (int x = x0; x < x1; x += kLanes) {
-      begin(t, kLanes);
-      const int count = x1 - x < kLanes ? x1 - x : kLanes;
-      const vf fx = float(x - t.x0) + lane_index();  // exact: small integers
-      vf b1, b2;
-      weights(t, fx, splat(fy), b1, b2);
-      const int n = n_;
-      for (int c = 0; c < 3; ++c) {
-        // Lanes past `count` are overwritten by the next run or padding.
-        store(&s_.position[c][n], a[3 * c] + b1 * a[3 * c + 1] + b2 * a[3 * c + 2]);
-        store(&s_.normal[c][n], a[3 * (3 + c)] + b1 * a[3 * (3 + c) + 1] + b2 * a[3 * (3 + c) + 2]);
-      }
-      if (texture_) {
-        const vf inv_q = 1.0f / attribute(t, 9, b1, b2);
-        store(&s_.texcoord[0][n], attribute(t, 6, b1, b2) * inv_q);
-        store(&s_.texcoord[1][n], attribute(t, 7, b1, b2) * inv_q);
-        store(&s_.texcoord[2][n], quad_lambda(t, *texture_, splat_i(x) + lane_index_i(), splat_i(y)));
-      }
-      if (fog_ >= 0) store(&s_.fog[n], a[3 * fog_] + b1 * a[3 * fog_ + 1] + b2 * a[3 * fog_ + 2]);
-      for (int k = 0; k < count; ++k) {
-        s_.pixel_x[n + k] = x + k;
-        s_.pixel_y[n + k] = y;
-      }
-      n_ += count;
-    }
+    begin(t, 1);
+    // Textured flat and Gouraud, and Phong with the plain attributes: gathered; Phong pixels with
+    // a material of their own (or other attributes) one at a time.
+    if (!lit_ || gathered_) return add_pixel_run(t, x0, x1, y);
+    for (int x = x0; x < x1; ++x) add(t, x, y);
   }
 
   // A textured flat or Gouraud triangle's pixels [x0, x1) of row y, or a gathered Phong batch's,
