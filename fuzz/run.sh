@@ -18,7 +18,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 # libc's frames when its debugging information is installed name its sources, not libc.so
 # (e.g. "in __vfprintf_internal stdio-common/./stdio-common/vfprintf-internal.c:1111:3").
-glibc_sources=' (stdio-common|libio|string|stdlib|malloc|nptl|sysdeps|wcsmbs|locale|misc|posix|csu|elf)/'
+glibc_sources=' (stdio-common|libio|io|string|stdlib|malloc|nptl|sysdeps|wcsmbs|locale|misc|posix|csu|elf)/'
 
 # True when the report in $1 is a crash inside libassimp itself: its first frame outside the
 # sanitizer runtime and its interceptors (frames of the fuzz binary without a source line, e.g.
